@@ -1,0 +1,4 @@
+# A measured quantity (SI units) with its standard deviation.
+bool known
+float64 value
+float64 stddev

@@ -1,0 +1,3 @@
+string predicate
+string subject
+string object

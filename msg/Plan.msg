@@ -1,0 +1,2 @@
+std_msgs/Header header
+grab_tamp/PlanStep[] steps

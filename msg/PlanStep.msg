@@ -1,0 +1,3 @@
+# One grounded symbolic action, e.g. (pick robot cup_2 D1).
+string action
+string[] args

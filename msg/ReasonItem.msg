@@ -1,0 +1,7 @@
+string NO_SEMANTIC_CANDIDATE=no_semantic_candidate
+string UNARY_CHECK_FAILED=unary_check_failed
+string RELATION_UNSATISFIED=relation_unsatisfied
+string ASSIGNMENT_CONFLICT=assignment_conflict
+string kind
+string[] roles
+string text

@@ -1,0 +1,2 @@
+string role_instance
+string object_id

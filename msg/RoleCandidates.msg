@@ -1,0 +1,4 @@
+string role
+string[] semantic
+string[] verified
+grab_tamp/CheckRecord[] rejections

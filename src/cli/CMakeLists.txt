@@ -1,0 +1,3 @@
+add_executable(grab_tamp_ground ground_main.cpp)
+target_link_libraries(grab_tamp_ground PRIVATE grab_tamp_core)
+target_compile_definitions(grab_tamp_ground PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")

@@ -1,0 +1,229 @@
+#include "grab_tamp/core/observed_graph.h"
+
+#include <algorithm>
+#include <set>
+
+namespace grab_tamp::core {
+
+const ObjectEvidence* ObservedGraph::findObject(const std::string& id) const {
+  auto found = object_index_.find(id);
+  return found == object_index_.end() ? nullptr : &objects_[found->second];
+}
+
+const Region* ObservedGraph::findRegion(const std::string& id) const {
+  for (const auto& region : regions_) {
+    if (region.id == id) return &region;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> ObservedGraph::uninspectedRegions() const {
+  std::vector<std::string> ids;
+  for (const auto& region : regions_) {
+    if (!region.inspected) ids.push_back(region.id);
+  }
+  return ids;
+}
+
+Region& ObservedGraph::regionFor(const std::string& id) {
+  for (auto& region : regions_) {
+    if (region.id == id) return region;
+  }
+  regions_.push_back(Region{id, "", false, {}});
+  return regions_.back();
+}
+
+void ObservedGraph::update(const std::vector<ObjectEvidence>& observations) {
+  for (const auto& observation : observations) {
+    auto found = object_index_.find(observation.id);
+    if (found == object_index_.end()) {
+      object_index_[observation.id] = objects_.size();
+      objects_.push_back(observation);
+    } else {
+      refineEvidence(objects_[found->second], observation);
+    }
+    if (observation.region.empty()) continue;
+    auto& contents = regionFor(observation.region).contains;
+    if (std::find(contents.begin(), contents.end(), observation.id) == contents.end()) {
+      contents.push_back(observation.id);
+    }
+  }
+  ++step_;
+}
+
+void ObservedGraph::addRegion(Region region) {
+  Region& slot = regionFor(region.id);
+  slot.kind = region.kind;
+  slot.inspected = slot.inspected || region.inspected;
+  for (auto& id : region.contains) {
+    if (std::find(slot.contains.begin(), slot.contains.end(), id) == slot.contains.end()) slot.contains.push_back(id);
+  }
+}
+
+void ObservedGraph::markInspected(const std::string& region_id) { regionFor(region_id).inspected = true; }
+
+void ObservedGraph::addRelation(ObservedRelation relation) { relations_.push_back(std::move(relation)); }
+
+void ObservedGraph::clear() { *this = ObservedGraph(); }
+
+namespace {
+
+Json quantityToJson(const MaybeQuantity& quantity) {
+  if (!quantity) return nullptr;
+  return Json{{"value", quantity->value}, {"stddev", quantity->stddev}};
+}
+
+void putQuantity(Json& object, const char* key, const MaybeQuantity& quantity) {
+  if (quantity) object[key] = quantityToJson(quantity);
+}
+
+MaybeQuantity readQuantity(const FieldReader& parent, const std::string& key) {
+  if (!parent.has(key)) return std::nullopt;
+  const Json& value = parent.node().at(key);
+  const std::string path = childPath(parent.path(), key);
+  if (value.is_number()) return Quantity{value.get<double>(), 0.0};
+  FieldReader reader(value, path, parent.diagnostics());
+  if (!reader.isObject()) return std::nullopt;
+  reader.rejectUnknownKeys({"value", "stddev"});
+  auto measured = reader.optionalNumber("value");
+  const double stddev = reader.optionalNumber("stddev", 0.0);
+  if (!measured) {
+    parent.diagnostics().add(childPath(path, "value"), "required field is missing");
+    return std::nullopt;
+  }
+  if (stddev < 0.0) parent.diagnostics().add(childPath(path, "stddev"), "must be >= 0");
+  return Quantity{*measured, stddev};
+}
+
+template <typename Read>
+void readGroup(const FieldReader& parent, const std::string& key, const std::vector<std::string>& fields, Read read) {
+  if (!parent.has(key)) return;
+  FieldReader group(parent.node().at(key), childPath(parent.path(), key), parent.diagnostics());
+  if (!group.isObject()) return;
+  group.rejectUnknownKeys(fields);
+  read(group);
+}
+
+ObjectEvidence readEvidence(const FieldReader& reader) {
+  ObjectEvidence evidence;
+  reader.rejectUnknownKeys({"id", "label", "score", "region", "views", "position", "yaw", "extents", "cavity",
+                            "support", "tip", "grasp_width"});
+  evidence.id = reader.requiredString("id");
+  evidence.label = reader.requiredString("label");
+  evidence.score = reader.optionalNumber("score", 1.0);
+  if (evidence.score < 0.0 || evidence.score > 1.0) {
+    reader.diagnostics().add(childPath(reader.path(), "score"), "must lie in [0, 1]");
+  }
+  evidence.region = reader.optionalString("region", "");
+  evidence.views = reader.stringList("views", false);
+  const Json& position = reader.array("position", false);
+  if (!position.empty()) {
+    if (position.size() != 3 || !std::all_of(position.begin(), position.end(), [](const Json& v) { return v.is_number(); })) {
+      reader.diagnostics().add(childPath(reader.path(), "position"), "expected [x, y, z] in metres");
+    } else {
+      for (size_t i = 0; i < 3; ++i) evidence.position[i] = position[i].get<double>();
+    }
+  }
+  evidence.yaw = reader.optionalNumber("yaw", 0.0);
+  readGroup(reader, "extents", {"length", "width", "height"}, [&](const FieldReader& group) {
+    evidence.extents = {readQuantity(group, "length"), readQuantity(group, "width"), readQuantity(group, "height")};
+  });
+  readGroup(reader, "cavity", {"opening", "inner_depth"}, [&](const FieldReader& group) {
+    evidence.cavity = {readQuantity(group, "opening"), readQuantity(group, "inner_depth")};
+  });
+  readGroup(reader, "support", {"height", "length", "width", "area", "free_area"}, [&](const FieldReader& group) {
+    evidence.support = {readQuantity(group, "height"), readQuantity(group, "length"), readQuantity(group, "width"),
+                        readQuantity(group, "area"), readQuantity(group, "free_area")};
+  });
+  readGroup(reader, "tip", {"type", "size"}, [&](const FieldReader& group) {
+    evidence.tip = {group.optionalString("type", ""), readQuantity(group, "size")};
+  });
+  evidence.grasp_width = readQuantity(reader, "grasp_width");
+  return evidence;
+}
+
+}  // namespace
+
+Json evidenceToJson(const ObjectEvidence& e) {
+  Json object{{"id", e.id}, {"label", e.label}, {"score", e.score}, {"region", e.region}, {"views", e.views},
+              {"position", e.position}, {"yaw", e.yaw}};
+  Json extents = Json::object(), cavity = Json::object(), support = Json::object(), tip = Json::object();
+  putQuantity(extents, "length", e.extents.length);
+  putQuantity(extents, "width", e.extents.width);
+  putQuantity(extents, "height", e.extents.height);
+  putQuantity(cavity, "opening", e.cavity.opening);
+  putQuantity(cavity, "inner_depth", e.cavity.inner_depth);
+  putQuantity(support, "height", e.support.height);
+  putQuantity(support, "length", e.support.length);
+  putQuantity(support, "width", e.support.width);
+  putQuantity(support, "area", e.support.area);
+  putQuantity(support, "free_area", e.support.free_area);
+  if (!e.tip.type.empty()) tip["type"] = e.tip.type;
+  putQuantity(tip, "size", e.tip.size);
+  if (!extents.empty()) object["extents"] = extents;
+  if (!cavity.empty()) object["cavity"] = cavity;
+  if (!support.empty()) object["support"] = support;
+  if (!tip.empty()) object["tip"] = tip;
+  putQuantity(object, "grasp_width", e.grasp_width);
+  return object;
+}
+
+Json graphToJson(const ObservedGraph& graph) {
+  Json objects = Json::array(), regions = Json::array(), relations = Json::array();
+  for (const auto& object : graph.objects()) objects.push_back(evidenceToJson(object));
+  for (const auto& region : graph.regions()) {
+    regions.push_back({{"id", region.id}, {"kind", region.kind}, {"inspected", region.inspected},
+                       {"contains", region.contains}});
+  }
+  for (const auto& relation : graph.relations()) {
+    relations.push_back({{"predicate", relation.predicate}, {"subject", relation.subject}, {"object", relation.object}});
+  }
+  return {{"step", graph.step()}, {"objects", objects}, {"regions", regions}, {"relations", relations}};
+}
+
+ObservedGraph graphFromJson(const Json& document, const std::string& source) {
+  Diagnostics diagnostics(source);
+  FieldReader root(document, "", diagnostics);
+  diagnostics.throwIfAny();
+  root.rejectUnknownKeys({"step", "objects", "regions", "relations"});
+
+  ObservedGraph graph;
+  const Json& regions = root.array("regions", false);
+  for (size_t i = 0; i < regions.size(); ++i) {
+    FieldReader reader(regions[i], indexPath("regions", i), diagnostics);
+    if (!reader.isObject()) continue;
+    reader.rejectUnknownKeys({"id", "kind", "inspected", "contains"});
+    graph.addRegion(Region{reader.requiredString("id"), reader.optionalString("kind", ""),
+                           reader.optionalBool("inspected", false), {}});
+  }
+
+  std::vector<ObjectEvidence> objects;
+  std::set<std::string> ids;
+  const Json& object_list = root.array("objects", true);
+  for (size_t i = 0; i < object_list.size(); ++i) {
+    FieldReader reader(object_list[i], indexPath("objects", i), diagnostics);
+    if (!reader.isObject()) continue;
+    ObjectEvidence evidence = readEvidence(reader);
+    if (!ids.insert(evidence.id).second) diagnostics.add(childPath(reader.path(), "id"), "duplicate object id '" + evidence.id + "'");
+    if (!evidence.region.empty() && !graph.findRegion(evidence.region)) {
+      diagnostics.add(childPath(reader.path(), "region"), "unknown region '" + evidence.region + "' (not in regions)");
+    }
+    objects.push_back(std::move(evidence));
+  }
+
+  const Json& relations = root.array("relations", false);
+  for (size_t i = 0; i < relations.size(); ++i) {
+    FieldReader reader(relations[i], indexPath("relations", i), diagnostics);
+    if (!reader.isObject()) continue;
+    reader.rejectUnknownKeys({"predicate", "subject", "object"});
+    graph.addRelation({reader.requiredString("predicate"), reader.requiredString("subject"), reader.requiredString("object")});
+  }
+  diagnostics.throwIfAny();
+  graph.update(objects);
+  graph.setStep(static_cast<int>(root.optionalInteger("step").value_or(0)));
+  return graph;
+}
+
+ObservedGraph loadObservedGraph(const std::string& path) { return graphFromJson(loadDocument(path), path); }
+
+}  // namespace grab_tamp::core
