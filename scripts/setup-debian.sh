@@ -11,6 +11,8 @@ PACKAGES=(
   catkin ros-message-generation ros-message-runtime
   libroscpp-dev librosbag-dev python3-rosbag librostest-dev python3-rostest python3-roslaunch
   python3-rosmaster python3-rospy python3-rosnode python3-rostopic python3-rosservice rosbash
+  ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-visualization-msgs ros-trajectory-msgs
+  ros-actionlib-msgs ros-std-srvs python3-std-msgs python3-rosgraph-msgs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev
   libtrajectory-msgs-dev libstd-srvs-dev
   libactionlib-dev libactionlib-msgs-dev python3-actionlib-msgs

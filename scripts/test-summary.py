@@ -1,0 +1,33 @@
+#!/usr/bin/python3
+"""Sums the JUnit XML files under a catkin test_results folder and prints one
+'N passed, N failed' line; exits 1 when a test failed or none ran."""
+import pathlib
+import sys
+import xml.etree.ElementTree as ElementTree
+
+
+def main(results_dir: str) -> int:
+    passed = failed = skipped = 0
+    failures = []
+    files = sorted(pathlib.Path(results_dir).rglob("*.xml"))
+    for path in files:
+        root = ElementTree.parse(path).getroot()
+        for case in root.iter("testcase"):
+            name = f"{case.get('classname')}.{case.get('name')}"
+            if case.find("failure") is not None or case.find("error") is not None:
+                failed += 1
+                failures.append(f"{path.name}: {name}")
+            elif case.find("skipped") is not None:
+                skipped += 1
+            else:
+                passed += 1
+    for failure in failures:
+        print(f"FAILED: {failure}")
+    if not files:
+        print(f"no test results under {results_dir}")
+    print(f"{passed} passed, {failed} failed" + (f", {skipped} skipped" if skipped else ""))
+    return 0 if files and failed == 0 and passed > 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))

@@ -1,0 +1,88 @@
+// grounding: the verification + joint-assignment service (~ground).
+// Thresholds and settings are ROS parameters (~predicate_config,
+// ~grounding_config), loaded from config/predicates.yaml and
+// config/grounding.yaml by the launch file.
+#include <ros/ros.h>
+
+#include <grab_tamp/Ground.h>
+
+#include <optional>
+
+#include "conversions.h"
+
+namespace {
+
+using namespace grab_tamp;
+
+template <typename Config>
+std::optional<Config> loadConfig(const ros::NodeHandle& private_nh, const std::string& name,
+                                 Config (*parse)(const core::Json&, const std::string&)) {
+  XmlRpc::XmlRpcValue value;
+  const std::string key = private_nh.resolveName(name);
+  if (!private_nh.getParam(name, value)) {
+    ROS_FATAL("grounding: parameter %s is not set (load config/%s.yaml into it)", key.c_str(),
+              name == "predicate_config" ? "predicates" : "grounding");
+    return std::nullopt;
+  }
+  try {
+    return parse(nodes::toJson(value), key);
+  } catch (const core::InputError& error) {
+    ROS_FATAL("grounding: invalid parameters:\n%s", error.what());
+    return std::nullopt;
+  }
+}
+
+class GroundingNode {
+ public:
+  GroundingNode(core::PredicateRegistry predicates, core::GroundingSettings settings, core::VerificationLevel level)
+      : predicates_(std::move(predicates)), settings_(settings), default_level_(level) {}
+
+  bool ground(Ground::Request& request, Ground::Response& response) {
+    const auto level = request.level.empty() ? std::optional(default_level_) : core::parseLevel(request.level);
+    if (!level) {
+      response.message = "level: unknown level '" + request.level + "' (expected semantic, unary or binary)";
+      ROS_WARN("grounding: %s", response.message.c_str());
+      return true;
+    }
+    try {
+      const core::TaskSpec spec = nodes::fromMsg(request.spec, predicates_);
+      const core::ObservedGraph graph = nodes::fromMsg(request.graph);
+      const core::GroundingOutcome outcome = core::groundTask(spec, graph, predicates_, settings_, *level, request.list_all);
+      response.result = nodes::toMsg(spec, graph, outcome);
+      response.result.header.stamp = ros::Time::now();
+      response.success = true;
+      ROS_INFO("grounding: %s at level %s (%zu semantic, %zu unary, %zu binary checks)",
+               outcome.sufficient ? "sufficient" : "not sufficient", core::levelName(*level), outcome.checks.semantic,
+               outcome.checks.unary, outcome.checks.binary);
+    } catch (const core::InputError& error) {
+      response.success = false;
+      response.message = error.what();
+      ROS_WARN("grounding: rejected request:\n%s", error.what());
+    }
+    return true;
+  }
+
+ private:
+  core::PredicateRegistry predicates_;
+  core::GroundingSettings settings_;
+  core::VerificationLevel default_level_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "grounding");
+  ros::NodeHandle private_nh("~");
+  auto predicates = loadConfig<core::PredicateRegistry>(private_nh, "predicate_config", &core::PredicateRegistry::fromDocument);
+  auto settings = loadConfig<core::GroundingSettings>(private_nh, "grounding_config", &core::GroundingSettings::fromDocument);
+  const std::string level_name = private_nh.param<std::string>("verification_level", "binary");
+  const auto level = core::parseLevel(level_name);
+  if (!level) ROS_FATAL("grounding: ~verification_level: unknown level '%s'", level_name.c_str());
+  if (!predicates || !settings || !level) return 1;
+
+  GroundingNode node(std::move(*predicates), *settings, *level);
+  ros::ServiceServer service = private_nh.advertiseService("ground", &GroundingNode::ground, &node);
+  ROS_INFO("grounding: ready on %s", service.getService().c_str());
+  ros::spin();
+  return 0;
+}

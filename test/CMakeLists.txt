@@ -1,0 +1,19 @@
+# GoogleTest suites of the pure libraries, run without a ROS master.
+catkin_add_gtest(test_core
+  core/test_grounding.cpp
+  core/test_grounding_property.cpp
+  core/test_observed_graph.cpp
+  core/test_predicates.cpp
+  core/test_task_spec.cpp)
+target_link_libraries(test_core grab_tamp_core ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_core PRIVATE
+  GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+  GRAB_TAMP_GROUND_CLI="$<TARGET_FILE:grab_tamp_ground>")
+add_dependencies(test_core grab_tamp_ground)
+
+# rostest: real master, real nodes.
+find_package(rostest REQUIRED)
+add_rostest_gtest(test_grounding_node ros/grounding_node.test ros/test_grounding_node.cpp)
+target_link_libraries(test_grounding_node grab_tamp_conversions ${GTEST_LIBRARIES})
+target_compile_definitions(test_grounding_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+add_dependencies(test_grounding_node grounding_node)

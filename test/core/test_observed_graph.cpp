@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "test_support.h"
+
+namespace grab_tamp::test {
+namespace {
+
+std::string graphErrors(const std::string& json) {
+  try {
+    graphFromJson(parseJsonText(json, "g.json"), "g.json");
+    return "";
+  } catch (const InputError& error) {
+    return error.what();
+  }
+}
+
+TEST(ObservedGraph, JsonRoundTripKeepsEvidenceAndRegions) {
+  const ObservedGraph graph = loadObservedGraph(std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/kitchen_after_d1.json");
+  EXPECT_EQ(graph.objects().size(), 9U);
+  EXPECT_EQ(graph.uninspectedRegions(), (std::vector<std::string>{"D2", "C1", "C2", "B1"}));
+  EXPECT_EQ(graph.findRegion("D1")->contains.size(), 3U);
+  const ObservedGraph again = graphFromJson(graphToJson(graph), "again");
+  EXPECT_EQ(graphToJson(again), graphToJson(graph));
+  EXPECT_DOUBLE_EQ(again.findObject("bowl_wide")->cavity.opening->value, 0.18);
+  EXPECT_DOUBLE_EQ(again.findObject("bowl_wide")->cavity.opening->stddev, 0.002);
+}
+
+TEST(ObservedGraph, UpdatesKeepObjectsAndFuseRepeatedEvidence) {
+  ObservedGraph graph;
+  ObjectEvidence first = Evidence("cup_1", "cup", 0.6).region("counter");
+  first.cavity.opening = Quantity{0.080, 0.004};
+  graph.update({first});
+  ObjectEvidence second = Evidence("cup_1", "mug", 0.9).region("counter");
+  second.cavity.opening = Quantity{0.084, 0.004};
+  second.views = {"left"};
+  graph.update({second, Evidence("bowl_1", "bowl").region("D1")});
+  ASSERT_EQ(graph.objects().size(), 2U);
+  const ObjectEvidence& cup = *graph.findObject("cup_1");
+  EXPECT_EQ(cup.label, "mug");  // the more confident detection names it
+  EXPECT_NEAR(cup.cavity.opening->value, 0.082, 1e-12);
+  EXPECT_NEAR(cup.cavity.opening->stddev, 0.004 / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(graph.findRegion("D1")->contains, (std::vector<std::string>{"bowl_1"}));
+  EXPECT_EQ(graph.step(), 2);
+  graph.markInspected("D1");
+  EXPECT_TRUE(graph.findRegion("D1")->inspected);
+}
+
+TEST(ObservedGraph, BadGraphsNameTheField) {
+  EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "cup", "score": 1.5}]})").find("objects[0].score: must lie in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "cup"}, {"id": "a", "label": "cup"}]})")
+                .find("objects[1].id: duplicate object id 'a'"),
+            std::string::npos);
+  EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "cup", "region": "D9"}]})")
+                .find("objects[0].region: unknown region 'D9'"),
+            std::string::npos);
+  EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "cup", "cavity": {"opening": {"stddev": 1}}}]})")
+                .find("objects[0].cavity.opening.value: required field is missing"),
+            std::string::npos);
+  EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "cup", "position": [1, 2]}]})")
+                .find("objects[0].position: expected [x, y, z] in metres"),
+            std::string::npos);
+  EXPECT_NE(graphErrors(R"([1, 2])").find("g.json: expected an object, got array"), std::string::npos);
+  EXPECT_NE(graphErrors(R"({"regions": []})").find("g.json: objects: required field is missing"), std::string::npos);
+}
+
+TEST(TaskSpecSchema, SchemaAgreesWithTheParser) {
+  const Json schema = loadDocument(std::string(GRAB_TAMP_CONFIG_DIR) + "/task_spec.schema.json");
+  const Json& definitions = schema.at("$defs");
+  std::vector<std::string> predicates;
+  for (const auto& name : definitions.at("predicate").at("enum")) predicates.push_back(name.get<std::string>());
+  EXPECT_EQ(predicates, configuredPredicates().names());
+  const std::vector<std::string> kinds = definitions.at("constraint").at("properties").at("kind").at("enum");
+  EXPECT_EQ(kinds, (std::vector<std::string>{"distinct", "may_share", "reuse", "set_level"}));
+  const std::vector<std::string> pairings = definitions.at("relation").at("properties").at("pairing").at("enum");
+  EXPECT_EQ(pairings, (std::vector<std::string>{"per_instance", "all_instances"}));
+  // Every top-level property of the schema is one the parser reads, and the reverse.
+  std::vector<std::string> properties;
+  for (const auto& item : schema.at("properties").items()) properties.push_back(item.key());
+  std::vector<std::string> written;
+  const Json empty_spec = taskSpecToJson(TaskSpec{});
+  for (const auto& item : empty_spec.items()) written.push_back(item.key());
+  std::sort(properties.begin(), properties.end());
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(properties, written);
+}
+
+int runGroundCli(const std::string& arguments, const std::string& output) {
+  const std::string command = std::string(GRAB_TAMP_GROUND_CLI) + " " + arguments + " > " + output + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WEXITSTATUS(status);
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream stream(path);
+  return std::string(std::istreambuf_iterator<char>(stream), {});
+}
+
+TEST(GroundCli, KitchenExampleIsSufficientAndPrintsOneJsonObject) {
+  const std::string out = ::testing::TempDir() + "ground_out.json";
+  const std::string config = GRAB_TAMP_CONFIG_DIR;
+  ASSERT_EQ(runGroundCli("--spec " + config + "/specs/kitchen.yaml --graph " + config + "/examples/kitchen_after_d1.json", out), 0);
+  const Json result = Json::parse(readAll(out));
+  EXPECT_TRUE(result.at("sufficient").get<bool>());
+  EXPECT_EQ(result.at("grounding").at("stirrer"), "stirrer_1");
+  EXPECT_EQ(result.at("grounding").at("eating_utensil#2"), "spoon_serving");
+  EXPECT_GT(result.at("checks").at("binary").get<int>(), 0);
+}
+
+TEST(GroundCli, InitialKitchenViewIsInsufficientWithAReason) {
+  const std::string out = ::testing::TempDir() + "ground_initial.json";
+  const std::string config = GRAB_TAMP_CONFIG_DIR;
+  ASSERT_EQ(runGroundCli("--spec " + config + "/specs/kitchen.yaml --graph " + config + "/examples/kitchen_initial.json --level unary", out), 1);
+  const Json result = Json::parse(readAll(out));
+  EXPECT_FALSE(result.at("sufficient").get<bool>());
+  EXPECT_EQ(result.at("level"), "unary");
+  const std::vector<std::string> unresolved = result.at("reason").at("unresolved_roles");
+  EXPECT_EQ(unresolved, (std::vector<std::string>{"stirrer", "eating_utensil"}));
+}
+
+TEST(GroundCli, BadInputExitsWithTwoAndAClearMessage) {
+  const std::string out = ::testing::TempDir() + "ground_bad.txt";
+  const std::string broken = ::testing::TempDir() + "broken_spec.yaml";
+  std::ofstream(broken) << "roles:\n  - {id: cup, categories: [cup], cardinality: 0}\n";
+  const std::string config = GRAB_TAMP_CONFIG_DIR;
+  EXPECT_EQ(runGroundCli("--spec " + broken + " --graph " + config + "/examples/kitchen_initial.json", out), 2);
+  EXPECT_NE(readAll(out).find(broken + ": roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << readAll(out);
+  EXPECT_EQ(runGroundCli("--spec " + broken + " --graph g.json --level fuzzy", out), 2);
+  EXPECT_NE(readAll(out).find("unknown level 'fuzzy'"), std::string::npos);
+  EXPECT_EQ(runGroundCli("--graph g.json", out), 2);
+  EXPECT_NE(readAll(out).find("--spec and --graph are required"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace grab_tamp::test

@@ -1,0 +1,90 @@
+// rostest: the real grounding node behind a real master, called over ROS.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <grab_tamp/Ground.h>
+
+#include "conversions.h"
+
+namespace {
+
+using namespace grab_tamp;
+
+const core::PredicateRegistry& predicates() {
+  static const core::PredicateRegistry registry =
+      core::PredicateRegistry::load(std::string(GRAB_TAMP_CONFIG_DIR) + "/predicates.yaml");
+  return registry;
+}
+
+Ground::Request kitchenRequest(const std::string& graph_file) {
+  Ground::Request request;
+  request.spec = nodes::toMsg(core::loadTaskSpec(std::string(GRAB_TAMP_CONFIG_DIR) + "/specs/kitchen.yaml", predicates()));
+  request.graph = nodes::toMsg(core::loadObservedGraph(std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/" + graph_file));
+  return request;
+}
+
+Ground::Response call(Ground::Request request) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<Ground>("/grounding/ground");
+  EXPECT_TRUE(client.waitForExistence(ros::Duration(20.0)));
+  Ground service;
+  service.request = std::move(request);
+  EXPECT_TRUE(client.call(service));
+  return service.response;
+}
+
+std::string assigned(const GroundingResult& result, const std::string& instance) {
+  for (const auto& assignment : result.grounding) {
+    if (assignment.role_instance == instance) return assignment.object_id;
+  }
+  return "";
+}
+
+TEST(GroundingNode, KitchenAfterDrawerIsSufficient) {
+  const Ground::Response response = call(kitchenRequest("kitchen_after_d1.json"));
+  ASSERT_TRUE(response.success) << response.message;
+  EXPECT_TRUE(response.result.sufficient);
+  EXPECT_EQ(response.result.level, "binary");
+  EXPECT_EQ(assigned(response.result, "stirrer"), "stirrer_1");
+  EXPECT_EQ(assigned(response.result, "eating_utensil#2"), "spoon_serving");
+  EXPECT_GT(response.result.binary_checks, 0U);
+}
+
+TEST(GroundingNode, InitialViewReportsTheMissingRoles) {
+  Ground::Request request = kitchenRequest("kitchen_initial.json");
+  request.level = "unary";
+  const Ground::Response response = call(request);
+  ASSERT_TRUE(response.success) << response.message;
+  EXPECT_FALSE(response.result.sufficient);
+  EXPECT_EQ(response.result.binary_checks, 0U);
+  ASSERT_EQ(response.result.reason_items.size(), 2U);
+  EXPECT_EQ(response.result.reason_items[0].kind, ReasonItem::NO_SEMANTIC_CANDIDATE);
+  EXPECT_NE(response.result.reason.find("role 'stirrer'"), std::string::npos) << response.result.reason;
+}
+
+TEST(GroundingNode, MalformedRequestsGetAClearMessage) {
+  Ground::Request request = kitchenRequest("kitchen_initial.json");
+  request.spec.roles[0].cardinality = 0;
+  request.spec.relations[0].predicate = "FITS_INSIDE";
+  Ground::Response response = call(request);
+  EXPECT_FALSE(response.success);
+  EXPECT_NE(response.message.find("TaskSpec message: roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos)
+      << response.message;
+  EXPECT_NE(response.message.find("relations[0].predicate: unknown predicate 'FITS_INSIDE'"), std::string::npos)
+      << response.message;
+  request = kitchenRequest("kitchen_initial.json");
+  request.level = "fuzzy";
+  response = call(request);
+  EXPECT_FALSE(response.success);
+  EXPECT_NE(response.message.find("unknown level 'fuzzy'"), std::string::npos);
+  // The node is still serving after bad requests.
+  EXPECT_TRUE(call(kitchenRequest("kitchen_after_d1.json")).result.sufficient);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_grounding_node");
+  return RUN_ALL_TESTS();
+}
