@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
-#include <tuple>
+#include <unordered_map>
 
 namespace grab_tamp::core {
 
@@ -40,30 +40,33 @@ class BinaryCheckMemo {
   BinaryCheckMemo(const PredicateRegistry& predicates, const ObservedGraph& graph, CheckCounts& counts)
       : predicates_(predicates), graph_(graph), counts_(counts) {}
 
-  const CheckResult& evaluate(const PredicateDefinition& predicate, const Params& params, int a, int b) {
-    const auto key = std::make_tuple(signature(predicate.name, params), a, b);
-    auto found = results_.find(key);
-    if (found != results_.end()) return found->second;
-    ++counts_.binary;
-    const auto& objects = graph_.objects();
-    return results_.emplace(key, predicates_.evaluate(predicate, {&objects[a], &objects[b]}, params)).first->second;
-  }
-
- private:
-  int signature(const std::string& name, const Params& params) {
+  // Identifies a predicate with its resolved thresholds; relations that share both share results.
+  uint64_t signature(const std::string& name, const Params& params) {
     auto key = std::make_pair(name, params);
     auto found = signatures_.find(key);
     if (found != signatures_.end()) return found->second;
-    const int id = static_cast<int>(signatures_.size());
+    const uint64_t id = signatures_.size();
     signatures_.emplace(std::move(key), id);
     return id;
   }
 
+  const CheckResult& evaluate(uint64_t signature, const PredicateDefinition& predicate, const Params& params, int a,
+                              int b) {
+    const uint64_t objects = graph_.objects().size();
+    const uint64_t key = (signature * objects + static_cast<uint64_t>(a)) * objects + static_cast<uint64_t>(b);
+    auto found = results_.find(key);
+    if (found != results_.end()) return found->second;
+    ++counts_.binary;
+    const auto& list = graph_.objects();
+    return results_.emplace(key, predicates_.evaluate(predicate, {&list[a], &list[b]}, params)).first->second;
+  }
+
+ private:
   const PredicateRegistry& predicates_;
   const ObservedGraph& graph_;
   CheckCounts& counts_;
-  std::map<std::pair<std::string, Params>, int> signatures_;
-  std::map<std::tuple<int, int, int>, CheckResult> results_;
+  std::map<std::pair<std::string, Params>, uint64_t> signatures_;
+  std::unordered_map<uint64_t, CheckResult> results_;
 };
 
 RoleCandidates verifyRole(const Role& role, const ObservedGraph& graph, const PredicateRegistry& predicates,
@@ -111,10 +114,11 @@ RelationTable verifyRelation(const Relation& relation, const RoleCandidates& a, 
   table.margin.assign(table.rows * table.cols, 0.0F);
   const PredicateDefinition& predicate = *predicates.find(relation.predicate);
   const Params params = predicates.thresholds(predicate.name, relation.params);
+  const uint64_t signature = memo.signature(predicate.name, params);
   for (size_t row = 0; row < table.rows; ++row) {
     for (size_t col = 0; col < table.cols; ++col) {
       const int oa = a.verified[row], ob = b.verified[col];
-      const CheckResult& result = memo.evaluate(predicate, params, oa, ob);
+      const CheckResult& result = memo.evaluate(signature, predicate, params, oa, ob);
       table.margin[row * table.cols + col] = static_cast<float>(result.margin);
       if (result.truth == Truth::Satisfied) {
         ++table.satisfied;
