@@ -224,38 +224,41 @@ TEST(FailureReason, RelationNoPairSatisfiesNamesTheClosestPair) {
   EXPECT_NE(text.find("closest: s2 with b2"), std::string::npos) << text;
 }
 
-TEST(FailureReason, SmallestConflictingRoleSet) {
-  // Only the narrow spoon fits the small bowls and each bowl needs its own spoon; the cups take no part.
-  const TaskSpec spec = specFromYaml(R"(
+// Only the narrow spoon fits the small bowls, and each bowl needs its own
+// spoon. The roles list comes last so that a test can append roles to it.
+const char* kSpoonPerBowl = R"(
+relations:
+  - {role_a: spoon, role_b: bowl, predicate: INSERTABLE_IN, pairing: per_instance}
 roles:
   - {id: bowl, categories: [bowl], cardinality: 2}
   - {id: spoon, categories: [spoon], cardinality: 2}
-  - {id: cup, categories: [cup], cardinality: 2}
-relations:
-  - {role_a: spoon, role_b: bowl, predicate: INSERTABLE_IN, pairing: per_instance})");
-  const GroundingOutcome outcome =
-      ground(spec, graphOf({Evidence("b1", "bowl").cavity(0.06, 0.04), Evidence("b2", "bowl").cavity(0.06, 0.04),
-                            Evidence("narrow", "spoon").extents(0.15, 0.03), Evidence("wide", "spoon").extents(0.3, 0.1),
-                            Evidence("c1", "cup"), Evidence("c2", "cup")}));
+)";
+
+std::vector<ObjectEvidence> smallBowlsScene() {
+  return {Evidence("b1", "bowl").cavity(0.06, 0.04), Evidence("b2", "bowl").cavity(0.06, 0.04),
+          Evidence("narrow", "spoon").extents(0.15, 0.03), Evidence("wide", "spoon").extents(0.3, 0.1)};
+}
+
+TEST(FailureReason, SmallestConflictingRoleSet) {
+  const TaskSpec spec = specFromYaml(std::string(kSpoonPerBowl) + "  - {id: cup, categories: [cup], cardinality: 2}\n");
+  std::vector<ObjectEvidence> objects = smallBowlsScene();
+  objects.push_back(Evidence("c1", "cup"));
+  objects.push_back(Evidence("c2", "cup"));
+  const GroundingOutcome outcome = ground(spec, graphOf(objects));
   ASSERT_FALSE(outcome.sufficient);
   ASSERT_EQ(outcome.reason.items.size(), 1U) << outcome.reason.text();
   const ReasonItem& conflict = outcome.reason.items[0];
   EXPECT_EQ(conflict.kind, ReasonKind::AssignmentConflict);
   EXPECT_TRUE(outcome.reason.conflict_is_smallest);
+  // The cups take no part in the conflict and are not named.
   EXPECT_EQ(conflict.roles, (std::vector<std::string>{"bowl#1", "bowl#2", "spoon#1", "spoon#2"}));
   EXPECT_NE(conflict.text.find("distinct(spoon#1, spoon#2)"), std::string::npos) << conflict.text;
   EXPECT_NE(conflict.text.find("INSERTABLE_IN(spoon#1, bowl#1)"), std::string::npos) << conflict.text;
 }
 
 TEST(FailureReason, IrreducibleCoreWhenTheBudgetIsExhausted) {
-  const TaskSpec spec = specFromYaml(R"(
-roles:
-  - {id: bowl, categories: [bowl], cardinality: 2}
-  - {id: spoon, categories: [spoon], cardinality: 2}
-relations:
-  - {role_a: spoon, role_b: bowl, predicate: INSERTABLE_IN, pairing: per_instance})");
-  const ObservedGraph graph = graphOf({Evidence("b1", "bowl").cavity(0.06, 0.04), Evidence("b2", "bowl").cavity(0.06, 0.04),
-                                       Evidence("narrow", "spoon").extents(0.15, 0.03), Evidence("wide", "spoon").extents(0.3, 0.1)});
+  const TaskSpec spec = specFromYaml(kSpoonPerBowl);
+  const ObservedGraph graph = graphOf(smallBowlsScene());
   const ExpandedTask task = expandRoles(spec);
   const Verification v = verifyCandidates(spec, graph, configuredPredicates(), VerificationLevel::Binary, {});
   bool smallest = true;
