@@ -52,13 +52,13 @@ class BinaryCheckMemo {
 
   const CheckResult& evaluate(uint64_t signature, const PredicateDefinition& predicate, const Params& params, int a,
                               int b) {
-    const uint64_t objects = graph_.objects().size();
-    const uint64_t key = (signature * objects + static_cast<uint64_t>(a)) * objects + static_cast<uint64_t>(b);
+    const auto& objects = graph_.objects();
+    const uint64_t count = objects.size();
+    const uint64_t key = (signature * count + static_cast<uint64_t>(a)) * count + static_cast<uint64_t>(b);
     auto found = results_.find(key);
     if (found != results_.end()) return found->second;
     ++counts_.binary;
-    const auto& list = graph_.objects();
-    return results_.emplace(key, predicates_.evaluate(predicate, {&list[a], &list[b]}, params)).first->second;
+    return results_.emplace(key, predicates_.evaluate(predicate, {&objects[a], &objects[b]}, params)).first->second;
   }
 
  private:
