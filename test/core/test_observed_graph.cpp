@@ -88,22 +88,28 @@ TEST(TaskSpecSchema, SchemaAgreesWithTheParser) {
   EXPECT_EQ(properties, written);
 }
 
-int runGroundCli(const std::string& arguments, const std::string& output) {
+struct CliRun {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CliRun runGroundCli(const std::string& arguments) {
+  const std::string output = ::testing::TempDir() + "ground_cli_output.txt";
   const std::string command = std::string(GRAB_TAMP_GROUND_CLI) + " " + arguments + " > " + output + " 2>&1";
   const int status = std::system(command.c_str());
-  return WEXITSTATUS(status);
+  std::ifstream stream(output);
+  return {WEXITSTATUS(status), std::string(std::istreambuf_iterator<char>(stream), {})};
 }
 
-std::string readAll(const std::string& path) {
-  std::ifstream stream(path);
-  return std::string(std::istreambuf_iterator<char>(stream), {});
+std::string kitchenArguments(const std::string& graph_file) {
+  const std::string config = GRAB_TAMP_CONFIG_DIR;
+  return "--spec " + config + "/specs/kitchen.yaml --graph " + config + "/examples/" + graph_file;
 }
 
 TEST(GroundCli, KitchenExampleIsSufficientAndPrintsOneJsonObject) {
-  const std::string out = ::testing::TempDir() + "ground_out.json";
-  const std::string config = GRAB_TAMP_CONFIG_DIR;
-  ASSERT_EQ(runGroundCli("--spec " + config + "/specs/kitchen.yaml --graph " + config + "/examples/kitchen_after_d1.json", out), 0);
-  const Json result = Json::parse(readAll(out));
+  const CliRun run = runGroundCli(kitchenArguments("kitchen_after_d1.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Json result = Json::parse(run.output);
   EXPECT_TRUE(result.at("sufficient").get<bool>());
   EXPECT_EQ(result.at("grounding").at("stirrer"), "stirrer_1");
   EXPECT_EQ(result.at("grounding").at("eating_utensil#2"), "spoon_serving");
@@ -111,10 +117,9 @@ TEST(GroundCli, KitchenExampleIsSufficientAndPrintsOneJsonObject) {
 }
 
 TEST(GroundCli, InitialKitchenViewIsInsufficientWithAReason) {
-  const std::string out = ::testing::TempDir() + "ground_initial.json";
-  const std::string config = GRAB_TAMP_CONFIG_DIR;
-  ASSERT_EQ(runGroundCli("--spec " + config + "/specs/kitchen.yaml --graph " + config + "/examples/kitchen_initial.json --level unary", out), 1);
-  const Json result = Json::parse(readAll(out));
+  const CliRun run = runGroundCli(kitchenArguments("kitchen_initial.json") + " --level unary");
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const Json result = Json::parse(run.output);
   EXPECT_FALSE(result.at("sufficient").get<bool>());
   EXPECT_EQ(result.at("level"), "unary");
   const std::vector<std::string> unresolved = result.at("reason").at("unresolved_roles");
@@ -122,16 +127,18 @@ TEST(GroundCli, InitialKitchenViewIsInsufficientWithAReason) {
 }
 
 TEST(GroundCli, BadInputExitsWithTwoAndAClearMessage) {
-  const std::string out = ::testing::TempDir() + "ground_bad.txt";
   const std::string broken = ::testing::TempDir() + "broken_spec.yaml";
   std::ofstream(broken) << "roles:\n  - {id: cup, categories: [cup], cardinality: 0}\n";
-  const std::string config = GRAB_TAMP_CONFIG_DIR;
-  EXPECT_EQ(runGroundCli("--spec " + broken + " --graph " + config + "/examples/kitchen_initial.json", out), 2);
-  EXPECT_NE(readAll(out).find(broken + ": roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << readAll(out);
-  EXPECT_EQ(runGroundCli("--spec " + broken + " --graph g.json --level fuzzy", out), 2);
-  EXPECT_NE(readAll(out).find("unknown level 'fuzzy'"), std::string::npos);
-  EXPECT_EQ(runGroundCli("--graph g.json", out), 2);
-  EXPECT_NE(readAll(out).find("--spec and --graph are required"), std::string::npos);
+  const std::string graph = std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/kitchen_initial.json";
+  CliRun run = runGroundCli("--spec " + broken + " --graph " + graph);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find(broken + ": roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << run.output;
+  run = runGroundCli("--spec " + broken + " --graph g.json --level fuzzy");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("unknown level 'fuzzy'"), std::string::npos) << run.output;
+  run = runGroundCli("--graph g.json");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("--spec and --graph are required"), std::string::npos) << run.output;
 }
 
 }  // namespace
