@@ -21,13 +21,14 @@ add_action_files(DIRECTORY action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)
 
 catkin_package(
-  INCLUDE_DIRS src/core/include
-  LIBRARIES grab_tamp_core
+  INCLUDE_DIRS src/core/include src/planning/include
+  LIBRARIES grab_tamp_core grab_tamp_planning
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs
                  trajectory_msgs actionlib actionlib_msgs)
 
 # One library per folder of src/ (DESIGN.md section 2); nodes stay thin.
 add_subdirectory(src/core)
+add_subdirectory(src/planning)
 add_subdirectory(src/cli)
 add_subdirectory(src/nodes)
 
@@ -37,9 +38,9 @@ endif()
 
 add_subdirectory(scripts/bench)
 
-install(TARGETS grab_tamp_core grab_tamp_ground
+install(TARGETS grab_tamp_core grab_tamp_planning grab_tamp_ground grab_tamp_plan grab_tamp_build_problem
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/core/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY src/core/include/ src/planning/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -27,6 +27,8 @@ roles:
     categories: [coffee jar]
   - id: water_source
     categories: [pitcher]
+  - id: soup_source
+    categories: [pot]
 
 relations:
   # One stirrer serves both cups.
@@ -52,5 +54,5 @@ goals:
   - {predicate: served, args: [soup_bowl#1, person_1]}
   - {predicate: served, args: [soup_bowl#2, person_2]}
 
-vocabulary: [cup, mug, bowl, spoon, stirrer, coffee jar, pitcher]
+vocabulary: [cup, mug, bowl, spoon, stirrer, coffee jar, pitcher, pot]
 region_order: [D1, D2, C1, C2, B1]

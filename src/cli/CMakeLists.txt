@@ -1,3 +1,11 @@
 add_executable(grab_tamp_ground ground_main.cpp)
 target_link_libraries(grab_tamp_ground PRIVATE grab_tamp_core)
 target_compile_definitions(grab_tamp_ground PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+
+add_executable(grab_tamp_plan plan_main.cpp)
+target_link_libraries(grab_tamp_plan PRIVATE grab_tamp_planning)
+target_compile_definitions(grab_tamp_plan PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+
+add_executable(grab_tamp_build_problem build_problem_main.cpp)
+target_link_libraries(grab_tamp_build_problem PRIVATE grab_tamp_planning)
+target_compile_definitions(grab_tamp_build_problem PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")

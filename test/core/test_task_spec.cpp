@@ -25,7 +25,7 @@ roles:
 
 TEST(TaskSpec, KitchenSpecLoadsFromYaml) {
   const TaskSpec spec = loadTaskSpec(std::string(GRAB_TAMP_CONFIG_DIR) + "/specs/kitchen.yaml", configuredPredicates());
-  EXPECT_EQ(spec.roles.size(), 6U);
+  EXPECT_EQ(spec.roles.size(), 7U);
   EXPECT_EQ(spec.findRole("coffee_cup")->cardinality, 2);
   EXPECT_EQ(spec.relations.size(), 4U);
   EXPECT_EQ(spec.relations[0].pairing, Pairing::AllInstances);

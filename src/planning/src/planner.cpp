@@ -1,0 +1,68 @@
+#include "grab_tamp/planning/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "grab_tamp/planning/grounder.h"
+
+namespace grab_tamp::planning {
+
+PlannerSettings PlannerSettings::fromDocument(const core::Json& document, const std::string& source) {
+  core::Diagnostics diagnostics(source);
+  core::FieldReader root(document, "", diagnostics);
+  diagnostics.throwIfAny();
+  root.rejectUnknownKeys({"search", "heuristic", "pruning", "time_limit", "max_expansions"});
+  PlannerSettings settings;
+  const std::string search = root.requiredString("search");
+  if (const auto algorithm = parseSearchAlgorithm(search)) settings.algorithm = *algorithm;
+  else if (!search.empty()) diagnostics.add("search", "unknown search '" + search + "' (expected astar or gbfs)");
+  settings.heuristic = root.requiredString("heuristic");
+  const std::string pruning = root.requiredString("pruning");
+  if (const auto parsed = parsePruning(pruning)) settings.pruning = *parsed;
+  else if (!pruning.empty()) diagnostics.add("pruning", "unknown pruning '" + pruning + "' (expected stubborn_sets or none)");
+  settings.limits.time_limit = root.optionalNumber("time_limit", 0.0);
+  if (settings.limits.time_limit < 0) diagnostics.add("time_limit", "must be >= 0 seconds (0: no limit)");
+  const auto expansions = root.optionalInteger("max_expansions");
+  if (expansions && *expansions < 0) diagnostics.add("max_expansions", "must be >= 0 (0: no limit)");
+  settings.limits.max_expansions = expansions && *expansions > 0 ? static_cast<uint64_t>(*expansions) : 0;
+  diagnostics.throwIfAny();
+  if (const std::string problem = settings.problem(); !problem.empty()) diagnostics.add("heuristic", problem);
+  diagnostics.throwIfAny();
+  return settings;
+}
+
+PlannerSettings PlannerSettings::load(const std::string& path) { return fromDocument(core::loadDocument(path), path); }
+
+std::string PlannerSettings::problem() const {
+  const auto& names = heuristicNames();
+  if (std::find(names.begin(), names.end(), heuristic) == names.end())
+    return "unknown heuristic '" + heuristic + "' (expected blind, hmax, lmcut or ff)";
+  if (algorithm == SearchAlgorithm::AStar && heuristic == "ff")
+    return "heuristic ff is not admissible, so A* with it would not be optimal: use blind, hmax or lmcut, or search gbfs";
+  return "";
+}
+
+PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSettings& settings) {
+  if (const std::string why = settings.problem(); !why.empty()) throw std::invalid_argument(why);
+  PlanOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  const Task task = groundTask(domain, problem);
+  outcome.ground_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.facts = task.facts.size();
+  outcome.operators = task.operators.size();
+  auto heuristic = makeHeuristic(settings.heuristic, task);
+  const SearchResult result = runSearch(task, settings.algorithm, *heuristic, settings.limits, settings.pruning);
+  outcome.status = result.status;
+  outcome.stats = result.stats;
+  if (result.status != SearchStatus::Solved) {
+    outcome.reason = planningFailureReason(domain, problem, task, result);
+    return outcome;
+  }
+  outcome.plan = planSteps(task, result.plan);
+  const PlanValidation validation = validatePlan(domain, problem, outcome.plan);
+  if (!validation.valid) throw std::logic_error("the planner returned an invalid plan: " + validation.message);
+  return outcome;
+}
+
+}  // namespace grab_tamp::planning
