@@ -78,8 +78,10 @@ void checkBinding(const DomainBinding& binding, const Domain& domain) {
       diagnostics.add(field, "predicate '" + name + "' must take " + std::to_string(arity) + " argument(s)");
   };
   checkPredicate("location_predicate", binding.location_predicate, 2);
-  checkPredicate("open_predicate", binding.open_predicate, 1);
-  checkPredicate("openable_predicate", binding.openable_predicate, 1);
+  if (!binding.openable_kinds.empty()) {
+    checkPredicate("open_predicate", binding.open_predicate, 1);
+    checkPredicate("openable_predicate", binding.openable_predicate, 1);
+  }
   diagnostics.throwIfAny();
 }
 
@@ -99,16 +101,29 @@ class ProblemWriter {
     const auto original = original_names_.emplace(name, id);
     if (!original.second && original.first->second != id)
       diagnostics_.add(field, "'" + id + "' and '" + original.first->second + "' are the same PDDL name");
-    if (declared_.emplace(name, type).second) objects_.emplace_back(name, type);
+    const auto declared = declared_.emplace(name, type);
+    if (declared.second) objects_.emplace_back(name, type);
+    else if (declared.first->second != type)
+      diagnostics_.add(field, "'" + id + "' is declared as " + declared.first->second + " and as " + type);
     return name;
+  }
+
+  std::string typeOf(const std::string& name) const {
+    const auto found = declared_.find(name);
+    return found == declared_.end() ? "" : found->second;
+  }
+
+  // Whether the domain's `predicate` accepts objects of these types.
+  bool accepts(const std::string& predicate, const std::vector<std::string>& types) const {
+    const PredicateSchema* schema = domain_.findPredicate(predicate);
+    if (!schema || schema->parameters.size() != types.size()) return false;
+    for (size_t i = 0; i < types.size(); ++i)
+      if (!domain_.isSubtype(types[i], schema->parameters[i].type)) return false;
+    return true;
   }
 
   void fact(const std::string& atom) { facts_.insert(atom); }
   void goal(const std::string& atom) { goals_.push_back(atom); }
-  bool hasPredicate(const std::string& name, size_t arity) const {
-    const PredicateSchema* predicate = domain_.findPredicate(name);
-    return predicate && predicate->parameters.size() == arity;
-  }
   const std::map<std::string, std::string>& originalNames() const { return original_names_; }
 
   std::string render(const std::string& name, const std::string& header) const {
@@ -148,6 +163,7 @@ void addRegions(const core::ObservedGraph& graph, const DomainBinding& binding, 
     }
     const std::string name = writer.declare(region.id, type->second, field);
     const bool openable = std::count(binding.openable_kinds.begin(), binding.openable_kinds.end(), region.kind) > 0;
+    if (binding.openable_kinds.empty()) continue;
     if (openable) writer.fact(atom(binding.openable_predicate, {name}));
     if (region.inspected || !openable) writer.fact(atom(binding.open_predicate, {name}));
   }
@@ -172,8 +188,9 @@ std::map<std::string, std::string> addGroundedObjects(const core::ObservedGraph&
     }
     const std::string name = writer.declare(object_id, type->second, field);
     object_of[instance] = name;
-    if (!object->region.empty() && lowerCase(object->region) != name)
-      writer.fact(atom(binding.location_predicate, {name, lowerCase(object->region)}));
+    const std::string region = lowerCase(object->region);
+    if (!region.empty() && writer.accepts(binding.location_predicate, {type->second, writer.typeOf(region)}))
+      writer.fact(atom(binding.location_predicate, {name, region}));
     const auto facts = binding.label_facts.find(object->label);
     if (facts == binding.label_facts.end()) continue;
     for (const auto& fact : facts->second) writer.fact(replaceAll(fact, "?object", name));
@@ -182,7 +199,7 @@ std::map<std::string, std::string> addGroundedObjects(const core::ObservedGraph&
 }
 
 // The verified requirements and relations of phi* whose predicate (in lower
-// case) the domain declares become facts.
+// case) the domain declares for objects of these types become facts.
 void addFunctionalFacts(const core::TaskSpec& spec, const core::ExpandedTask& task, const std::map<std::string, std::string>& object_of,
                         ProblemWriter& writer) {
   const auto objectOf = [&](int instance) {
@@ -193,13 +210,14 @@ void addFunctionalFacts(const core::TaskSpec& spec, const core::ExpandedTask& ta
     const std::string object = objectOf(static_cast<int>(i));
     for (const auto& requirement : spec.roles[task.instances[i].role].requirements) {
       const std::string predicate = lowerCase(requirement.predicate);
-      if (!object.empty() && writer.hasPredicate(predicate, 1)) writer.fact(atom(predicate, {object}));
+      if (!object.empty() && writer.accepts(predicate, {writer.typeOf(object)})) writer.fact(atom(predicate, {object}));
     }
   }
   for (const auto& relation : task.relations) {
     const std::string predicate = lowerCase(spec.relations[relation.relation].predicate);
     const std::string a = objectOf(relation.a), b = objectOf(relation.b);
-    if (!a.empty() && !b.empty() && writer.hasPredicate(predicate, 2)) writer.fact(atom(predicate, {a, b}));
+    if (!a.empty() && !b.empty() && writer.accepts(predicate, {writer.typeOf(a), writer.typeOf(b)}))
+      writer.fact(atom(predicate, {a, b}));
   }
 }
 
@@ -236,8 +254,10 @@ DomainBinding DomainBinding::load(const std::string& path) {
   binding.region_types = readStringMap(root, "region_types", true);
   binding.openable_kinds = root.stringList("openable_kinds", false);
   binding.location_predicate = root.requiredString("location_predicate");
-  binding.open_predicate = root.requiredString("open_predicate");
-  binding.openable_predicate = root.requiredString("openable_predicate");
+  binding.open_predicate = root.optionalString("open_predicate", "");
+  binding.openable_predicate = root.optionalString("openable_predicate", "");
+  if (!binding.openable_kinds.empty() && (binding.open_predicate.empty() || binding.openable_predicate.empty()))
+    diagnostics.add("openable_kinds", "needs open_predicate and openable_predicate");
   const auto constants = readStringMap(root, "constants", false);
   binding.constants.assign(constants.begin(), constants.end());
   binding.initial_facts = root.stringList("initial_facts", false);

@@ -22,8 +22,9 @@ struct DomainBinding {
   std::string domain_path;  // resolved against the binding file's folder
   std::map<std::string, std::string> object_types;  // detector label -> type
   std::map<std::string, std::string> region_types;  // region kind -> type
-  std::vector<std::string> openable_kinds;
-  std::string location_predicate, open_predicate, openable_predicate;
+  std::vector<std::string> openable_kinds;          // none: the domain has no open regions
+  std::string location_predicate;                   // (pred object region)
+  std::string open_predicate, openable_predicate;   // needed with openable_kinds
   std::vector<std::pair<std::string, std::string>> constants;  // name -> type
   std::vector<std::string> initial_facts;
   std::map<std::string, std::vector<std::string>> label_facts;  // with ?object for the object
