@@ -6,6 +6,7 @@ catkin_add_gtest(test_core
   core/test_predicates.cpp
   core/test_task_spec.cpp)
 target_link_libraries(test_core grab_tamp_core ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_core PRIVATE
   GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
   GRAB_TAMP_GROUND_CLI="$<TARGET_FILE:grab_tamp_ground>")
@@ -17,3 +18,20 @@ add_rostest_gtest(test_grounding_node ros/grounding_node.test ros/test_grounding
 target_link_libraries(test_grounding_node grab_tamp_conversions ${GTEST_LIBRARIES})
 target_compile_definitions(test_grounding_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
 add_dependencies(test_grounding_node grounding_node)
+
+# The planner: PDDL, search, validation, failure reasons, the task domains and the CLIs.
+catkin_add_gtest(test_planning
+  planning/test_pddl.cpp
+  planning/test_plan_cli.cpp
+  planning/test_plan_validation.cpp
+  planning/test_search.cpp
+  planning/test_task_domains.cpp)
+target_link_libraries(test_planning grab_tamp_planning ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_planning PRIVATE
+  GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+  GRAB_TAMP_TEST_PDDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/planning/pddl"
+  GRAB_TAMP_PLAN_CLI="$<TARGET_FILE:grab_tamp_plan>"
+  GRAB_TAMP_BUILD_PROBLEM_CLI="$<TARGET_FILE:grab_tamp_build_problem>"
+  GRAB_TAMP_GROUND_CLI="$<TARGET_FILE:grab_tamp_ground>")
+add_dependencies(test_planning grab_tamp_plan grab_tamp_build_problem grab_tamp_ground)

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "cli_runner.h"
 #include "test_support.h"
 
 namespace grab_tamp::test {
@@ -19,7 +20,7 @@ std::string graphErrors(const std::string& json) {
 
 TEST(ObservedGraph, JsonRoundTripKeepsEvidenceAndRegions) {
   const ObservedGraph graph = loadObservedGraph(std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/kitchen_after_d1.json");
-  EXPECT_EQ(graph.objects().size(), 9U);
+  EXPECT_EQ(graph.objects().size(), 10U);
   EXPECT_EQ(graph.uninspectedRegions(), (std::vector<std::string>{"D2", "C1", "C2", "B1"}));
   EXPECT_EQ(graph.findRegion("D1")->contains.size(), 3U);
   const ObservedGraph again = graphFromJson(graphToJson(graph), "again");
@@ -88,18 +89,7 @@ TEST(TaskSpecSchema, SchemaAgreesWithTheParser) {
   EXPECT_EQ(properties, written);
 }
 
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CliRun runGroundCli(const std::string& arguments) {
-  const std::string output = ::testing::TempDir() + "ground_cli_output.txt";
-  const std::string command = std::string(GRAB_TAMP_GROUND_CLI) + " " + arguments + " > " + output + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream stream(output);
-  return {WEXITSTATUS(status), std::string(std::istreambuf_iterator<char>(stream), {})};
-}
+CliRun runGroundCli(const std::string& arguments) { return runCli(GRAB_TAMP_GROUND_CLI, arguments); }
 
 std::string kitchenArguments(const std::string& graph_file) {
   const std::string config = GRAB_TAMP_CONFIG_DIR;
@@ -108,8 +98,8 @@ std::string kitchenArguments(const std::string& graph_file) {
 
 TEST(GroundCli, KitchenExampleIsSufficientAndPrintsOneJsonObject) {
   const CliRun run = runGroundCli(kitchenArguments("kitchen_after_d1.json"));
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const Json result = Json::parse(run.output);
+  ASSERT_EQ(run.exit_code, 0) << run.all();
+  const Json result = Json::parse(run.out);
   EXPECT_TRUE(result.at("sufficient").get<bool>());
   EXPECT_EQ(result.at("grounding").at("stirrer"), "stirrer_1");
   EXPECT_EQ(result.at("grounding").at("eating_utensil#2"), "spoon_serving");
@@ -118,8 +108,8 @@ TEST(GroundCli, KitchenExampleIsSufficientAndPrintsOneJsonObject) {
 
 TEST(GroundCli, InitialKitchenViewIsInsufficientWithAReason) {
   const CliRun run = runGroundCli(kitchenArguments("kitchen_initial.json") + " --level unary");
-  ASSERT_EQ(run.exit_code, 1) << run.output;
-  const Json result = Json::parse(run.output);
+  ASSERT_EQ(run.exit_code, 1) << run.all();
+  const Json result = Json::parse(run.out);
   EXPECT_FALSE(result.at("sufficient").get<bool>());
   EXPECT_EQ(result.at("level"), "unary");
   const std::vector<std::string> unresolved = result.at("reason").at("unresolved_roles");
@@ -132,13 +122,13 @@ TEST(GroundCli, BadInputExitsWithTwoAndAClearMessage) {
   const std::string graph = std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/kitchen_initial.json";
   CliRun run = runGroundCli("--spec " + broken + " --graph " + graph);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find(broken + ": roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << run.output;
+  EXPECT_NE(run.all().find(broken + ": roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << run.all();
   run = runGroundCli("--spec " + broken + " --graph g.json --level fuzzy");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("unknown level 'fuzzy'"), std::string::npos) << run.output;
+  EXPECT_NE(run.all().find("unknown level 'fuzzy'"), std::string::npos) << run.all();
   run = runGroundCli("--graph g.json");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("--spec and --graph are required"), std::string::npos) << run.output;
+  EXPECT_NE(run.all().find("--spec and --graph are required"), std::string::npos) << run.all();
 }
 
 }  // namespace

@@ -1,0 +1,34 @@
+#pragma once
+// Shared by the planning tests: the test domains on disk and small helpers.
+#include <string>
+
+#include "grab_tamp/planning/planner.h"
+
+namespace grab_tamp::test {
+
+using namespace grab_tamp::planning;
+
+inline std::string pddlPath(const std::string& name) { return std::string(GRAB_TAMP_TEST_PDDL_DIR) + "/" + name + ".pddl"; }
+
+inline PlannerSettings settingsFor(SearchAlgorithm algorithm, const std::string& heuristic,
+                                   Pruning pruning = Pruning::StubbornSets) {
+  PlannerSettings settings;
+  settings.algorithm = algorithm;
+  settings.heuristic = heuristic;
+  settings.pruning = pruning;
+  settings.limits.time_limit = 60.0;
+  return settings;
+}
+
+// The messages of the InputError that `parse` throws, or "" if it throws none.
+template <typename Parse>
+std::string inputErrorOf(Parse parse) {
+  try {
+    parse();
+  } catch (const core::InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace grab_tamp::test

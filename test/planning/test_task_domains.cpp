@@ -1,0 +1,167 @@
+// The three task domains of Table I on problems that BuildSymbolicProblem
+// makes from real groundings of the example graphs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/test_support.h"
+#include "grab_tamp/planning/problem_builder.h"
+#include "planning_support.h"
+
+namespace grab_tamp::test {
+namespace {
+
+std::string configPath(const std::string& relative) { return std::string(GRAB_TAMP_CONFIG_DIR) + "/" + relative; }
+
+struct TaskDomain {
+  std::string name, graph;
+  size_t optimal;  // plan length for the example graph
+};
+
+// One grounded task domain: spec, graph, binding and domain, loaded once.
+struct GroundedTask {
+  explicit GroundedTask(const TaskDomain& task)
+      : spec(loadTaskSpec(configPath("specs/" + task.name + ".yaml"), configuredPredicates())),
+        graph(loadObservedGraph(configPath("examples/" + task.graph + ".json"))),
+        binding(DomainBinding::load(configPath("domains/" + task.name + ".yaml"))),
+        domain(loadDomain(binding.domain_path)) {}
+
+  SymbolicProblem build(const Grounding& grounding) const {
+    return buildSymbolicProblem(domain, binding, graph, spec, grounding, "test-problem");
+  }
+
+  TaskSpec spec;
+  ObservedGraph graph;
+  DomainBinding binding;
+  Domain domain;
+};
+
+class EveryTaskDomain : public ::testing::TestWithParam<TaskDomain> {};
+
+TEST_P(EveryTaskDomain, EveryGroundingGivesAnOptimalValidPlan) {
+  const GroundedTask task(GetParam());
+  const GroundingOutcome grounding = ground(task.spec, task.graph);
+  ASSERT_TRUE(grounding.sufficient);
+  ASSERT_FALSE(grounding.all_groundings.empty());
+  const size_t tried = std::min<size_t>(grounding.all_groundings.size(), 4);
+  for (size_t i = 0; i < tried; ++i) {
+    const SymbolicProblem problem = task.build(grounding.all_groundings[i]);
+    const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+    ASSERT_EQ(outcome.status, SearchStatus::Solved) << problem.text << (outcome.reason ? outcome.reason->text : "");
+    EXPECT_EQ(outcome.plan.size(), GetParam().optimal) << formatPlan(outcome.plan);
+    EXPECT_TRUE(validatePlan(task.domain, problem.problem, outcome.plan).valid);
+  }
+}
+
+TEST_P(EveryTaskDomain, SatisficingSearchAlsoSolvesIt) {
+  const GroundedTask task(GetParam());
+  const SymbolicProblem problem = task.build(ground(task.spec, task.graph).grounding);
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::GreedyBestFirst, "ff"));
+  ASSERT_EQ(outcome.status, SearchStatus::Solved);
+  EXPECT_GE(outcome.plan.size(), GetParam().optimal);
+}
+
+TEST_P(EveryTaskDomain, TheProblemTextRecordsPhiAndParsesOnItsOwn) {
+  const GroundedTask task(GetParam());
+  const GroundingOutcome grounding = ground(task.spec, task.graph);
+  const SymbolicProblem problem = task.build(grounding.grounding);
+  for (const auto& [instance, object] : grounding.grounding)
+    EXPECT_NE(problem.text.find(";   " + instance + " -> " + object + "\n"), std::string::npos) << instance;
+  const std::string path = ::testing::TempDir() + GetParam().name + "-problem.pddl";
+  std::ofstream(path) << problem.text;
+  const Problem reread = loadProblem(path, task.domain);
+  EXPECT_EQ(reread.goal.size(), problem.problem.goal.size());
+  EXPECT_EQ(reread.init.size(), problem.problem.init.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(TableOne, EveryTaskDomain,
+                         ::testing::Values(TaskDomain{"kitchen", "kitchen_after_d1", 14},
+                                           TaskDomain{"living_room", "living_room", 20},
+                                           TaskDomain{"workshop", "workshop_after_cabinet", 9}),
+                         [](const auto& info) { return info.param.name; });
+
+class Kitchen : public ::testing::Test {
+ protected:
+  GroundedTask task{TaskDomain{"kitchen", "kitchen_after_d1", 14}};
+  Grounding phi = ground(task.spec, task.graph).grounding;
+};
+
+TEST_F(Kitchen, ObservedStateAndVerifiedRelationsBecomeFacts) {
+  const SymbolicProblem problem = task.build(phi);
+  for (const char* fact : {"(at stirrer_1 d1)", "(open d1)", "(openable d2)", "(insertable_in stirrer_1 cup_2)",
+                           "(reaches_bottom spoon_narrow bowl_small)", "(provides pitcher_1 water)", "(served cup_1 person_1)"})
+    EXPECT_NE(problem.text.find(fact), std::string::npos) << fact;
+  EXPECT_EQ(problem.text.find("(open d2)"), std::string::npos);  // not inspected: closed
+}
+
+TEST_F(Kitchen, PlansNameRegionsByTheirOriginalIds) {
+  const SymbolicProblem problem = task.build(phi);
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  const auto plan = withOriginalNames(outcome.plan, problem);
+  const auto stir = std::find_if(plan.begin(), plan.end(), [](const PlanStep& step) { return step.action == "stir"; });
+  ASSERT_NE(stir, plan.end());
+  EXPECT_EQ(stir->args[2], "D1");
+}
+
+TEST_F(Kitchen, AnObjectInAClosedRegionIsReachedByOpeningIt) {
+  Json document = graphToJson(task.graph);
+  for (auto& object : document.at("objects"))
+    if (object.at("id") == "coffee_jar_1") object["region"] = "C1";  // C1 is closed: not inspected
+  const ObservedGraph graph = graphFromJson(document, "moved jar");
+  const SymbolicProblem problem = buildSymbolicProblem(task.domain, task.binding, graph, task.spec, phi, "closed-c1");
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  ASSERT_EQ(outcome.status, SearchStatus::Solved);
+  EXPECT_EQ(outcome.plan.size(), 15U);
+  EXPECT_EQ(toString(outcome.plan.front()), "(open-region c1)");
+}
+
+TEST_F(Kitchen, AGoalNoObjectCanProvideIsAPlanningFailureWithItsReason) {
+  TaskSpec spec = task.spec;
+  spec.constants.push_back("milk");
+  spec.goals.push_back({"contains", {"coffee_cup#1", "milk"}});
+  DomainBinding binding = task.binding;
+  binding.constants.emplace_back("milk", "substance");
+  const SymbolicProblem problem = buildSymbolicProblem(task.domain, binding, task.graph, spec, phi, "with-milk");
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  ASSERT_EQ(outcome.status, SearchStatus::Unsolvable);
+  const PlanningFailureReason& reason = *outcome.reason;
+  EXPECT_EQ(reason.kind, PlanningFailureKind::GoalUnreachable);
+  ASSERT_EQ(reason.unreachable.size(), 1U);
+  EXPECT_EQ(reason.unreachable[0].goal, "(contains cup_1 milk)");
+  ASSERT_EQ(reason.unreachable[0].missing_facts.size(), 1U);
+  EXPECT_NE(reason.unreachable[0].missing_facts[0].find(" milk)"), std::string::npos);
+  EXPECT_NE(reason.text.find("is not in the initial state and no action makes it true"), std::string::npos) << reason.text;
+}
+
+TEST_F(Kitchen, BindingAndGroundingProblemsNameTheirField) {
+  DomainBinding binding = task.binding;
+  binding.object_types.erase("pot");
+  binding.object_types["cup"] = "mug";
+  const std::string errors = inputErrorOf([&] { buildSymbolicProblem(task.domain, binding, task.graph, task.spec, phi, "p"); });
+  EXPECT_NE(errors.find("kitchen.yaml: object_types.cup: type 'mug' is not declared in"), std::string::npos) << errors;
+
+  binding = task.binding;
+  binding.object_types.erase("pot");
+  Grounding missing = phi;
+  missing.emplace_back("extra", "no_such_object");
+  const std::string grounding_errors =
+      inputErrorOf([&] { buildSymbolicProblem(task.domain, binding, task.graph, task.spec, missing, "p"); });
+  EXPECT_NE(grounding_errors.find("grounding.soup_source: label 'pot' of soup_pot_1 has no type in object_types"),
+            std::string::npos)
+      << grounding_errors;
+  EXPECT_NE(grounding_errors.find("grounding.extra: object 'no_such_object' is not in the observed graph"), std::string::npos)
+      << grounding_errors;
+}
+
+TEST(DomainBinding, LoadErrorsNameTheFileAndField) {
+  const std::string path = ::testing::TempDir() + "broken_binding.yaml";
+  std::ofstream(path) << "domain: kitchen.pddl\nobject_types: [cup]\nregion_types: {}\nlocation_predicate: at\n"
+                         "openable_kinds: [drawer]\ncolour: red\n";
+  const std::string errors = inputErrorOf([&] { DomainBinding::load(path); });
+  EXPECT_NE(errors.find(path + ": object_types: must be a map, not array"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(path + ": openable_kinds: needs open_predicate and openable_predicate"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("colour"), std::string::npos) << errors;
+}
+
+}  // namespace
+}  // namespace grab_tamp::test
