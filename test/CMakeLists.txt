@@ -35,3 +35,8 @@ target_compile_definitions(test_planning PRIVATE
   GRAB_TAMP_BUILD_PROBLEM_CLI="$<TARGET_FILE:grab_tamp_build_problem>"
   GRAB_TAMP_GROUND_CLI="$<TARGET_FILE:grab_tamp_ground>")
 add_dependencies(test_planning grab_tamp_plan grab_tamp_build_problem grab_tamp_ground)
+
+add_rostest_gtest(test_planner_node ros/planner_node.test ros/test_planner_node.cpp)
+target_link_libraries(test_planner_node grab_tamp_conversions ${GTEST_LIBRARIES})
+target_compile_definitions(test_planner_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+add_dependencies(test_planner_node astar_planner_node)

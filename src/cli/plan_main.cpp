@@ -90,7 +90,7 @@ PlannerSettings settingsFrom(const Options& options) {
   if (!options.pruning.empty()) {
     const auto pruning = parsePruning(options.pruning);
     if (!pruning) throw std::invalid_argument("--pruning: unknown pruning '" + options.pruning + "' (expected stubborn_sets or none)");
-    settings.pruning = *pruning;
+    settings.pruning.method = *pruning;
   }
   if (!options.time_limit.empty()) settings.limits.time_limit = parseNonNegative(options.time_limit, "--time-limit");
   if (!options.max_expansions.empty())
@@ -101,8 +101,8 @@ PlannerSettings settingsFrom(const Options& options) {
 
 void printStatistics(const PlanOutcome& outcome, const PlannerSettings& settings) {
   const auto& stats = outcome.stats;
-  std::cerr << "search: " << toString(settings.algorithm) << " + " << settings.heuristic << ", pruning " << toString(settings.pruning)
-            << ", " << toString(outcome.status) << "\n"
+  std::cerr << "search: " << toString(settings.algorithm) << " + " << settings.heuristic << ", pruning "
+            << toString(settings.pruning.method) << ", " << toString(outcome.status) << "\n"
             << "task: " << outcome.facts << " facts, " << outcome.operators << " operators, grounded in "
             << outcome.ground_seconds * 1e3 << " ms\n"
             << "expanded " << stats.expanded << ", generated " << stats.generated << ", evaluated " << stats.evaluated

@@ -1,13 +1,16 @@
 # Thin ROS nodes: parameters, topics and services around the core libraries.
 add_library(grab_tamp_conversions conversions.cpp)
 target_include_directories(grab_tamp_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
-target_link_libraries(grab_tamp_conversions PUBLIC grab_tamp_core ${catkin_LIBRARIES})
+target_link_libraries(grab_tamp_conversions PUBLIC grab_tamp_core grab_tamp_planning ${catkin_LIBRARIES})
 add_dependencies(grab_tamp_conversions ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(grounding_node grounding_node.cpp)
 target_link_libraries(grounding_node PRIVATE grab_tamp_conversions)
 
-install(TARGETS grab_tamp_conversions grounding_node
+add_executable(astar_planner_node planner_node.cpp)
+target_link_libraries(astar_planner_node PRIVATE grab_tamp_conversions)
+
+install(TARGETS grab_tamp_conversions grounding_node astar_planner_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -266,4 +266,21 @@ grab_tamp::GroundingResult toMsg(const core::TaskSpec& spec, const core::Observe
   return msg;
 }
 
+planning::Grounding fromMsg(const std::vector<grab_tamp::RoleAssignment>& grounding) {
+  planning::Grounding phi;
+  for (const auto& assignment : grounding) phi.emplace_back(assignment.role_instance, assignment.object_id);
+  return phi;
+}
+
+grab_tamp::Plan toMsg(const std::vector<planning::PlanStep>& plan) {
+  grab_tamp::Plan msg;
+  for (const auto& step : plan) {
+    grab_tamp::PlanStep step_msg;
+    step_msg.action = step.action;
+    step_msg.args = step.args;
+    msg.steps.push_back(step_msg);
+  }
+  return msg;
+}
+
 }  // namespace grab_tamp::nodes

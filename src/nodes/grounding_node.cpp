@@ -6,31 +6,11 @@
 
 #include <grab_tamp/Ground.h>
 
-#include <optional>
-
 #include "conversions.h"
 
 namespace {
 
 using namespace grab_tamp;
-
-template <typename Config>
-std::optional<Config> loadConfig(const ros::NodeHandle& private_nh, const std::string& name,
-                                 const std::string& config_file,
-                                 Config (*parse)(const core::Json&, const std::string&)) {
-  XmlRpc::XmlRpcValue value;
-  const std::string key = private_nh.resolveName(name);
-  if (!private_nh.getParam(name, value)) {
-    ROS_FATAL("grounding: parameter %s is not set (load %s into it)", key.c_str(), config_file.c_str());
-    return std::nullopt;
-  }
-  try {
-    return parse(nodes::toJson(value), key);
-  } catch (const core::InputError& error) {
-    ROS_FATAL("grounding: invalid parameters:\n%s", error.what());
-    return std::nullopt;
-  }
-}
 
 class GroundingNode {
  public:
@@ -73,10 +53,10 @@ class GroundingNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "grounding");
   ros::NodeHandle private_nh("~");
-  auto predicates = loadConfig<core::PredicateRegistry>(private_nh, "predicate_config", "config/predicates.yaml",
-                                                        &core::PredicateRegistry::fromDocument);
-  auto settings = loadConfig<core::GroundingSettings>(private_nh, "grounding_config", "config/grounding.yaml",
-                                                      &core::GroundingSettings::fromDocument);
+  auto predicates = nodes::loadConfigParam<core::PredicateRegistry>(
+      private_nh, "predicate_config", "config/predicates.yaml", &core::PredicateRegistry::fromDocument);
+  auto settings = nodes::loadConfigParam<core::GroundingSettings>(private_nh, "grounding_config", "config/grounding.yaml",
+                                                                  &core::GroundingSettings::fromDocument);
   const std::string level_name = private_nh.param<std::string>("verification_level", "binary");
   const auto level = core::parseLevel(level_name);
   if (!level) ROS_FATAL("grounding: ~verification_level: unknown level '%s'", level_name.c_str());

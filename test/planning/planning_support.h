@@ -15,7 +15,7 @@ inline PlannerSettings settingsFor(SearchAlgorithm algorithm, const std::string&
   PlannerSettings settings;
   settings.algorithm = algorithm;
   settings.heuristic = heuristic;
-  settings.pruning = pruning;
+  settings.pruning.method = pruning;
   settings.limits.time_limit = 60.0;
   return settings;
 }

@@ -12,15 +12,22 @@ PlannerSettings PlannerSettings::fromDocument(const core::Json& document, const 
   core::Diagnostics diagnostics(source);
   core::FieldReader root(document, "", diagnostics);
   diagnostics.throwIfAny();
-  root.rejectUnknownKeys({"search", "heuristic", "pruning", "time_limit", "max_expansions"});
+  root.rejectUnknownKeys({"search", "heuristic", "pruning", "pruning_min_ratio", "pruning_check_after", "time_limit",
+                          "max_expansions"});
   PlannerSettings settings;
   const std::string search = root.requiredString("search");
   if (const auto algorithm = parseSearchAlgorithm(search)) settings.algorithm = *algorithm;
   else if (!search.empty()) diagnostics.add("search", "unknown search '" + search + "' (expected astar or gbfs)");
   settings.heuristic = root.requiredString("heuristic");
   const std::string pruning = root.requiredString("pruning");
-  if (const auto parsed = parsePruning(pruning)) settings.pruning = *parsed;
+  if (const auto parsed = parsePruning(pruning)) settings.pruning.method = *parsed;
   else if (!pruning.empty()) diagnostics.add("pruning", "unknown pruning '" + pruning + "' (expected stubborn_sets or none)");
+  settings.pruning.min_ratio = root.optionalNumber("pruning_min_ratio", settings.pruning.min_ratio);
+  if (settings.pruning.min_ratio < 0 || settings.pruning.min_ratio > 1)
+    diagnostics.add("pruning_min_ratio", "must be in [0, 1]");
+  const auto check_after = root.optionalInteger("pruning_check_after");
+  if (check_after && *check_after < 1) diagnostics.add("pruning_check_after", "must be >= 1 expansions");
+  if (check_after && *check_after >= 1) settings.pruning.check_after = static_cast<uint64_t>(*check_after);
   settings.limits.time_limit = root.optionalNumber("time_limit", 0.0);
   if (settings.limits.time_limit < 0) diagnostics.add("time_limit", "must be >= 0 seconds (0: no limit)");
   const auto expansions = root.optionalInteger("max_expansions");

@@ -66,31 +66,45 @@ class Explainer {
       missing.insert(atom);
       return;
     }
-    if (!visited_.insert(atom).second) return;
     std::vector<Achiever> achievers = findAchievers(goal);
+    const size_t found = achievers.size();
+    path_.insert(atom);
+    achievers.erase(std::remove_if(achievers.begin(), achievers.end(), [&](const Achiever& a) { return circular(a); }),
+                    achievers.end());
     if (achievers.empty()) {
-      lines.push_back(indent + "- " + atom + " is not in the initial state and no action makes it true");
+      lines.push_back(indent + "- " + atom + " is not in the initial state and " +
+                      (found ? "every action that could make it true depends on it" : "no action makes it true"));
       missing.insert(atom);
-      return;
     }
     std::sort(achievers.begin(), achievers.end(),
               [](const Achiever& a, const Achiever& b) { return a.failing.size() < b.failing.size(); });
     if (achievers.size() > kMaxAchieversShown) achievers.resize(kMaxAchieversShown);
-    for (const auto& achiever : achievers) {
-      if (!achiever.missing_type.empty()) {
-        lines.push_back(indent + "- " + atom + ": " + describe(achiever) + " would make it true, but there is no object of type " +
-                        achiever.missing_type);
-        missing.insert("an object of type " + achiever.missing_type);
-        continue;
-      }
-      std::vector<std::string> needs;
-      for (const auto& literal : achiever.failing) needs.push_back(toString(literal));
-      lines.push_back(indent + "- " + atom + ": " + describe(achiever) + " would make it true, but needs " + joined(needs));
-      for (const auto& literal : achiever.failing) explainPrecondition(literal, depth + 1, lines, missing);
-    }
+    for (const auto& achiever : achievers) explainAchiever(achiever, atom, depth, lines, missing);
+    path_.erase(atom);
   }
 
  private:
+  // An achiever that needs an atom of the chain being explained leads back to where it started.
+  bool circular(const Achiever& achiever) const {
+    return std::any_of(achiever.failing.begin(), achiever.failing.end(),
+                       [&](const Literal& literal) { return !literal.negated && path_.count(toString(literal)); });
+  }
+
+  void explainAchiever(const Achiever& achiever, const std::string& atom, int depth, std::vector<std::string>& lines,
+                       std::set<std::string>& missing) {
+    const std::string indent(2 * depth, ' ');
+    if (!achiever.missing_type.empty()) {
+      lines.push_back(indent + "- " + atom + ": " + describe(achiever) + " would make it true, but there is no object of type " +
+                      achiever.missing_type);
+      missing.insert("an object of type " + achiever.missing_type);
+      return;
+    }
+    std::vector<std::string> needs;
+    for (const auto& literal : achiever.failing) needs.push_back(toString(literal));
+    lines.push_back(indent + "- " + atom + ": " + describe(achiever) + " would make it true, but needs " + joined(needs));
+    for (const auto& literal : achiever.failing) explainPrecondition(literal, depth + 1, lines, missing);
+  }
+
   void explainPrecondition(const Literal& literal, int depth, std::vector<std::string>& lines, std::set<std::string>& missing) {
     const bool static_fact = !literal.isEquality() && !fluent_.count(literal.predicate);
     if (static_fact && !literal.negated) {
@@ -214,7 +228,8 @@ class Explainer {
   }
 
   const Domain& domain_;
-  std::set<std::string> reachable_, init_, fluent_, visited_;
+  std::set<std::string> reachable_, init_, fluent_;
+  std::set<std::string> path_;  // the atoms being explained, from the goal down
   std::vector<TypedName> objects_;
 };
 

@@ -65,13 +65,14 @@ struct SearchNode {
 class BestFirstSearch {
  public:
   BestFirstSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
-                  Pruning pruning)
+                  const PruningSettings& pruning)
       : task_(task),
         algorithm_(algorithm),
         heuristic_(heuristic),
         limits_(limits),
         successors_(task),
-        stubborn_sets_(pruning == Pruning::StubbornSets ? std::make_unique<StubbornSets>(task) : nullptr),
+        pruning_(pruning),
+        stubborn_sets_(pruning.method == Pruning::StubbornSets ? std::make_unique<StubbornSets>(task) : nullptr),
         registry_(task.numFacts()),
         successor_(registry_.words()) {}
 
@@ -105,11 +106,7 @@ class BestFirstSearch {
       nodes_[id].closed = true;
       ++stats_.expanded;
       successors_.applicable(registry_.get(id), applicable);
-      if (stubborn_sets_) {
-        const size_t before = applicable.size();
-        stubborn_sets_->prune(registry_.get(id), applicable);
-        stats_.pruned += before - applicable.size();
-      }
+      prune(id, applicable);
       for (OperatorId op : applicable) generate(id, op);
     }
     return SearchStatus::Unsolvable;
@@ -139,6 +136,14 @@ class BestFirstSearch {
     node.parent = parent;
     node.op = op;
     push(id);
+  }
+
+  void prune(StateId id, std::vector<OperatorId>& applicable) {
+    if (!stubborn_sets_) return;
+    stats_.pruned += stubborn_sets_->prune(registry_.get(id), applicable);
+    if (stats_.expanded != pruning_.check_after) return;
+    const double ratio = static_cast<double>(stats_.pruned) / static_cast<double>(stats_.pruned + stats_.generated);
+    if (ratio < pruning_.min_ratio) stubborn_sets_.reset();
   }
 
   int evaluate(const Word* state) {
@@ -178,6 +183,7 @@ class BestFirstSearch {
   Heuristic& heuristic_;
   SearchLimits limits_;
   SuccessorGenerator successors_;
+  PruningSettings pruning_;
   std::unique_ptr<StubbornSets> stubborn_sets_;
   StateRegistry registry_;
   std::vector<SearchNode> nodes_;
@@ -214,7 +220,7 @@ const char* toString(SearchStatus status) {
 }
 
 SearchResult runSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
-                       Pruning pruning) {
+                       const PruningSettings& pruning) {
   return BestFirstSearch(task, algorithm, heuristic, limits, pruning).run();
 }
 

@@ -22,8 +22,11 @@ bool interfere(const Operator& a, const Operator& b) {
 }  // namespace
 
 StubbornSets::StubbornSets(const Task& task)
-    : task_(task), achievers_(task.numFacts()), interfering_(task.operators.size()), in_set_(task.operators.size()),
-      fact_done_(task.numFacts()) {
+    : task_(task),
+      achievers_(task.numFacts()),
+      interfering_(task.operators.size()),
+      operator_mark_(task.operators.size(), 0),
+      fact_mark_(task.numFacts(), 0) {
   for (size_t o = 0; o < task.operators.size(); ++o)
     for (FactId fact : task.operators[o].add) achievers_[fact].push_back(static_cast<OperatorId>(o));
   for (size_t a = 0; a < task.operators.size(); ++a)
@@ -35,25 +38,28 @@ StubbornSets::StubbornSets(const Task& task)
 }
 
 void StubbornSets::enqueue(OperatorId op) {
-  if (in_set_[op]) return;
-  in_set_[op] = true;
+  if (operator_mark_[op] == stamp_) return;
+  operator_mark_[op] = stamp_;
   queue_.push_back(op);
 }
 
 void StubbornSets::enqueueAchievers(FactId fact) {
-  if (fact_done_[fact]) return;
-  fact_done_[fact] = true;
+  if (fact_mark_[fact] == stamp_) return;
+  fact_mark_[fact] = stamp_;
   for (OperatorId op : achievers_[fact]) enqueue(op);
 }
 
-void StubbornSets::prune(const Word* state, std::vector<OperatorId>& applicable) {
+size_t StubbornSets::prune(const Word* state, std::vector<OperatorId>& applicable) {
   const auto unsatisfied = [&](const std::vector<FactId>& facts) {
     return std::find_if(facts.begin(), facts.end(), [&](FactId fact) { return !hasFact(state, fact); });
   };
   const auto goal = unsatisfied(task_.goal);
-  if (goal == task_.goal.end()) return;  // a goal state: nothing to prune
-  std::fill(in_set_.begin(), in_set_.end(), false);
-  std::fill(fact_done_.begin(), fact_done_.end(), false);
+  if (goal == task_.goal.end()) return 0;  // a goal state: nothing to prune
+  if (++stamp_ == 0) {  // wrapped around: forget every old mark
+    std::fill(operator_mark_.begin(), operator_mark_.end(), 0);
+    std::fill(fact_mark_.begin(), fact_mark_.end(), 0);
+    stamp_ = 1;
+  }
   queue_.clear();
   enqueueAchievers(*goal);
   for (size_t next = 0; next < queue_.size(); ++next) {
@@ -65,8 +71,11 @@ void StubbornSets::prune(const Word* state, std::vector<OperatorId>& applicable)
       for (OperatorId other : interfering_[queue_[next]]) enqueue(other);
     }
   }
-  applicable.erase(std::remove_if(applicable.begin(), applicable.end(), [&](OperatorId op) { return !in_set_[op]; }),
+  const size_t before = applicable.size();
+  applicable.erase(std::remove_if(applicable.begin(), applicable.end(),
+                                  [&](OperatorId op) { return operator_mark_[op] != stamp_; }),
                    applicable.end());
+  return before - applicable.size();
 }
 
 }  // namespace grab_tamp::planning

@@ -16,10 +16,10 @@ namespace grab_tamp::planning {
 struct PlannerSettings {
   SearchAlgorithm algorithm = SearchAlgorithm::AStar;
   std::string heuristic = "lmcut";
-  Pruning pruning = Pruning::StubbornSets;
+  PruningSettings pruning;
   SearchLimits limits;
 
-  // Reads config/planner.yaml (search, heuristic, pruning, time_limit, max_expansions).
+  // Reads config/planner.yaml.
   static PlannerSettings fromDocument(const core::Json& document, const std::string& source);
   static PlannerSettings load(const std::string& path);
   // "" when usable, else why not (an unknown heuristic, A* with an inadmissible one).

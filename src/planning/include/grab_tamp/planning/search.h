@@ -17,10 +17,19 @@ enum class SearchAlgorithm { AStar, GreedyBestFirst };
 std::optional<SearchAlgorithm> parseSearchAlgorithm(const std::string& name);  // "astar" | "gbfs"
 const char* toString(SearchAlgorithm algorithm);
 
-// Partial-order reduction (stubborn_sets.h); it keeps A* optimal.
+// Partial-order reduction (stubborn_sets.h); it keeps A* optimal. Where it
+// prunes little it costs more than it saves, so after `check_after`
+// expansions it turns itself off if it removed less than `min_ratio` of the
+// successors (as Fast Downward does).
 enum class Pruning { None, StubbornSets };
 std::optional<Pruning> parsePruning(const std::string& name);  // "none" | "stubborn_sets"
 const char* toString(Pruning pruning);
+
+struct PruningSettings {
+  Pruning method = Pruning::StubbornSets;
+  double min_ratio = 0.2;
+  uint64_t check_after = 1000;
+};
 
 struct SearchLimits {
   double time_limit = 0.0;      // seconds; 0: none
@@ -49,6 +58,6 @@ struct SearchResult {
 };
 
 SearchResult runSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
-                       Pruning pruning = Pruning::StubbornSets);
+                       const PruningSettings& pruning = {});
 
 }  // namespace grab_tamp::planning

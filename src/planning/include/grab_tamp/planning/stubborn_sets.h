@@ -16,8 +16,9 @@ class StubbornSets {
  public:
   explicit StubbornSets(const Task& task);
 
-  // Removes from `applicable` the operators outside the stubborn set of `state`.
-  void prune(const Word* state, std::vector<OperatorId>& applicable);
+  // Removes from `applicable` the operators outside the stubborn set of
+  // `state`; returns how many it removed.
+  size_t prune(const Word* state, std::vector<OperatorId>& applicable);
 
  private:
   void enqueueAchievers(FactId fact);
@@ -26,8 +27,9 @@ class StubbornSets {
   const Task& task_;
   std::vector<std::vector<OperatorId>> achievers_;
   std::vector<std::vector<OperatorId>> interfering_;
-  std::vector<char> in_set_;
-  std::vector<char> fact_done_;
+  // Marks of the current call: equal to stamp_ when set, so nothing is cleared per state.
+  std::vector<uint32_t> operator_mark_, fact_mark_;
+  uint32_t stamp_ = 0;
   std::vector<OperatorId> queue_;
 };
 
