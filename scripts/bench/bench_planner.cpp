@@ -57,7 +57,7 @@ void BM_BlindReverseTower(benchmark::State& state) {
   classicSearch(state, "blocksworld-domain", test::reverseTowerProblem(static_cast<int>(state.range(0))),
                 settings("blind", Pruning::None));
 }
-BENCHMARK(BM_BlindReverseTower)->Arg(6)->Arg(7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlindReverseTower)->Arg(8)->Arg(9)->Unit(benchmark::kMillisecond);
 
 void BM_LmCutGripper(benchmark::State& state) {
   classicSearch(state, "gripper-domain", test::gripperProblem(static_cast<int>(state.range(0))),

@@ -118,5 +118,27 @@ TEST(PlanningFailure, NamesAGoalThatDeletesMakeUnreachableEvenAlone) {
   EXPECT_EQ(outcome.reason->unachievable_alone, (std::vector<std::string>{"(both-lit)"}));
 }
 
+// Nothing says where the box is: picking needs it somewhere, and the only way
+// to put it somewhere is to hold it first.
+TEST(PlanningFailure, AnAchieverThatLeadsBackIntoTheChainIsNotFollowed) {
+  const Domain domain = parseDomain(R"(
+    (define (domain boxes) (:requirements :strips :typing) (:types place box)
+      (:predicates (at ?b - box ?p - place) (holding ?b - box) (delivered ?b - box))
+      (:action pick :parameters (?b - box ?p - place) :precondition (at ?b ?p) :effect (and (holding ?b) (not (at ?b ?p))))
+      (:action put :parameters (?b - box ?p - place) :precondition (holding ?b) :effect (and (at ?b ?p) (not (holding ?b))))
+      (:action deliver :parameters (?b - box) :precondition (holding ?b) :effect (delivered ?b))))",
+                                    "boxes.pddl");
+  const Problem problem =
+      parseProblem("(define (problem p) (:domain boxes) (:objects dock - place crate - box) (:init) (:goal (delivered crate)))",
+                   "p", domain);
+  const PlanOutcome outcome = solve(domain, problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  ASSERT_EQ(outcome.status, SearchStatus::Unsolvable);
+  EXPECT_EQ(outcome.reason->unreachable[0].missing_facts, (std::vector<std::string>{"(at crate dock)"}));
+  EXPECT_NE(outcome.reason->text.find("(at crate dock) is not in the initial state and every action that could make it "
+                                      "true depends on it"),
+            std::string::npos)
+      << outcome.reason->text;
+}
+
 }  // namespace
 }  // namespace grab_tamp::test

@@ -5,6 +5,7 @@
 #include <grab_tamp/Ground.h>
 
 #include "conversions.h"
+#include "service_call.h"
 
 namespace {
 
@@ -24,13 +25,7 @@ Ground::Request kitchenRequest(const std::string& graph_file) {
 }
 
 Ground::Response call(Ground::Request request) {
-  ros::NodeHandle nh;
-  ros::ServiceClient client = nh.serviceClient<Ground>("/grounding/ground");
-  EXPECT_TRUE(client.waitForExistence(ros::Duration(20.0)));
-  Ground service;
-  service.request = std::move(request);
-  EXPECT_TRUE(client.call(service));
-  return service.response;
+  return test::callService<Ground>("/grounding/ground", std::move(request));
 }
 
 std::string assigned(const GroundingResult& result, const std::string& instance) {

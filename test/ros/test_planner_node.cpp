@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "conversions.h"
+#include "service_call.h"
 #include "grab_tamp/planning/planner.h"
 
 namespace {
@@ -43,13 +44,7 @@ PlanTask::Request groundedRequest(const std::string& domain, const std::string& 
 }
 
 PlanTask::Response call(PlanTask::Request request) {
-  ros::NodeHandle nh;
-  ros::ServiceClient client = nh.serviceClient<PlanTask>("/astar_planner/plan");
-  EXPECT_TRUE(client.waitForExistence(ros::Duration(20.0)));
-  PlanTask service;
-  service.request = std::move(request);
-  EXPECT_TRUE(client.call(service));
-  return service.response;
+  return test::callService<PlanTask>("/astar_planner/plan", std::move(request));
 }
 
 TEST(PlannerNode, PlansTheKitchenAndWritesTheProblemItSolved) {

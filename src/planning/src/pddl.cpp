@@ -156,6 +156,31 @@ class ParserBase {
     return literal;
   }
 
+  // Checks the predicate, arity and argument types of an atom; `types` holds
+  // each argument's type ("" when it is not defined). A variable's type may
+  // also be a supertype of the parameter's (the atom then holds for some
+  // bindings only); an object's type must fit.
+  void checkAtom(const Domain& domain, const Literal& literal, const std::vector<std::string>& types, bool of_objects,
+                 const std::string& context) {
+    const PredicateSchema* predicate = domain.findPredicate(literal.predicate);
+    if (!predicate) {
+      problems_.add(literal.pos, "undefined predicate '" + literal.predicate + "'" + context);
+      return;
+    }
+    if (predicate->parameters.size() != literal.args.size()) {
+      problems_.add(literal.pos, "predicate '" + literal.predicate + "' takes " + std::to_string(predicate->parameters.size()) +
+                                     " arguments, " + toString(literal) + " has " + std::to_string(literal.args.size()) + context);
+      return;
+    }
+    for (size_t i = 0; i < types.size(); ++i) {
+      const std::string& expected = predicate->parameters[i].type;
+      if (types[i].empty() || domain.isSubtype(types[i], expected) || (!of_objects && domain.isSubtype(expected, types[i])))
+        continue;
+      problems_.add(literal.pos, literal.args[i] + " has type " + types[i] + " but argument " + std::to_string(i + 1) + " of '" +
+                                     literal.predicate + "' has type " + expected + context);
+    }
+  }
+
   void refuse(const SExpr& expression, const char* requirement) {
     problems_.add(expression.pos, "(" + expression.head() + " ...) needs requirement " + requirement + ", which is not supported");
   }
@@ -337,23 +362,7 @@ class DomainParser : ParserBase {
       }
       types.push_back(type);
     }
-    if (literal.isEquality()) return;
-    const PredicateSchema* predicate = domain_.findPredicate(literal.predicate);
-    if (!predicate) {
-      problems_.add(literal.pos, "undefined predicate '" + literal.predicate + "'" + context);
-      return;
-    }
-    if (predicate->parameters.size() != literal.args.size()) {
-      problems_.add(literal.pos, "predicate '" + literal.predicate + "' takes " + std::to_string(predicate->parameters.size()) +
-                                     " arguments, " + toString(literal) + " has " + std::to_string(literal.args.size()) + context);
-      return;
-    }
-    for (size_t i = 0; i < types.size(); ++i) {
-      const std::string& expected = predicate->parameters[i].type;
-      if (!types[i].empty() && !domain_.isSubtype(types[i], expected) && !domain_.isSubtype(expected, types[i]))
-        problems_.add(literal.pos, literal.args[i] + " has type " + types[i] + " but argument " + std::to_string(i + 1) + " of '" +
-                                       literal.predicate + "' has type " + expected + context);
-    }
+    if (!literal.isEquality()) checkAtom(domain_, literal, types, false, context);
   }
 
   // The type of a variable or constant, or "" when it is not defined.
@@ -446,26 +455,14 @@ class ProblemParser : ParserBase {
   }
 
   void checkGround(const Literal& literal, const char* where) {
-    for (const auto& arg : literal.args)
-      if (!types_.count(arg))
+    std::vector<std::string> types;
+    for (const auto& arg : literal.args) {
+      const auto type = types_.find(arg);
+      if (type == types_.end())
         problems_.add(literal.pos, (isVariable(arg) ? "variable " : "undefined object ") + arg + " in " + where + ": " + toString(literal));
-    if (literal.isEquality()) return;
-    const PredicateSchema* predicate = domain_.findPredicate(literal.predicate);
-    if (!predicate) {
-      problems_.add(literal.pos, "undefined predicate '" + literal.predicate + "' in " + where);
-      return;
+      types.push_back(type == types_.end() ? "" : type->second);
     }
-    if (predicate->parameters.size() != literal.args.size()) {
-      problems_.add(literal.pos, "predicate '" + literal.predicate + "' takes " + std::to_string(predicate->parameters.size()) +
-                                     " arguments, " + toString(literal) + " in " + where + " has " + std::to_string(literal.args.size()));
-      return;
-    }
-    for (size_t i = 0; i < literal.args.size(); ++i) {
-      const auto type = types_.find(literal.args[i]);
-      if (type != types_.end() && !domain_.isSubtype(type->second, predicate->parameters[i].type))
-        problems_.add(literal.pos, literal.args[i] + " has type " + type->second + " but argument " + std::to_string(i + 1) + " of '" +
-                                       literal.predicate + "' has type " + predicate->parameters[i].type + " (" + where + ")");
-    }
+    if (!literal.isEquality()) checkAtom(domain_, literal, types, true, std::string(" in ") + where);
   }
 
   const Domain& domain_;
