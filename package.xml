@@ -28,6 +28,8 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
+  <depend>libcurl</depend>
+  <depend>opencv</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

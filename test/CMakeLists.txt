@@ -40,3 +40,15 @@ add_rostest_gtest(test_planner_node ros/planner_node.test ros/test_planner_node.
 target_link_libraries(test_planner_node grab_tamp_conversions ${GTEST_LIBRARIES})
 target_compile_definitions(test_planner_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
 add_dependencies(test_planner_node astar_planner_node)
+
+# The FM client against a local HTTP server on loopback.
+catkin_add_gtest(test_fm fm/test_fm.cpp)
+target_link_libraries(test_fm grab_tamp_fm ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_fm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_fm PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+
+add_rostest_gtest(test_fm_spec_node ros/fm_spec_node.test ros/test_fm_spec_node.cpp)
+target_link_libraries(test_fm_spec_node grab_tamp_conversions ${GTEST_LIBRARIES})
+target_include_directories(test_fm_spec_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_fm_spec_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+add_dependencies(test_fm_spec_node fm_spec_node)

@@ -23,10 +23,9 @@ core::Json toJson(const XmlRpc::XmlRpcValue& value);
 // Reads a config (a YAML file loaded as rosparams under `name`) with the
 // same parser as the file; logs a fatal message naming the parameter and
 // the problem when it is missing or invalid.
-template <typename Config>
+template <typename Config, typename Parse>  // Parse: Config(const core::Json&, const std::string& source)
 std::optional<Config> loadConfigParam(const ros::NodeHandle& private_nh, const std::string& name,
-                                      const std::string& config_file,
-                                      Config (*parse)(const core::Json&, const std::string&)) {
+                                      const std::string& config_file, Parse parse) {
   XmlRpc::XmlRpcValue value;
   const std::string key = private_nh.resolveName(name);
   if (!private_nh.getParam(name, value)) {

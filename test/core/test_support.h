@@ -85,4 +85,15 @@ inline std::string assigned(const GroundingOutcome& outcome, const std::string& 
   return "";
 }
 
+// The messages of the InputError that `parse` throws, or "" if it throws none.
+template <typename Parse>
+std::string inputErrorOf(Parse parse) {
+  try {
+    parse();
+  } catch (const core::InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
 }  // namespace grab_tamp::test

@@ -2,6 +2,7 @@
 // Shared by the planning tests: the test domains on disk and small helpers.
 #include <string>
 
+#include "core/test_support.h"
 #include "grab_tamp/planning/planner.h"
 
 namespace grab_tamp::test {
@@ -18,17 +19,6 @@ inline PlannerSettings settingsFor(SearchAlgorithm algorithm, const std::string&
   settings.pruning.method = pruning;
   settings.limits.time_limit = 60.0;
   return settings;
-}
-
-// The messages of the InputError that `parse` throws, or "" if it throws none.
-template <typename Parse>
-std::string inputErrorOf(Parse parse) {
-  try {
-    parse();
-  } catch (const core::InputError& error) {
-    return error.what();
-  }
-  return "";
 }
 
 }  // namespace grab_tamp::test
