@@ -3,7 +3,6 @@
 // checks a given plan instead.
 // Exit codes: 0 solved (or valid), 1 proven unsolvable (or invalid),
 // 2 bad input, 3 a limit was reached.
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -121,11 +120,8 @@ std::string commented(const std::string& text) {
 }
 
 int validate(const Domain& domain, const Problem& problem, const std::string& plan_path) {
-  std::ifstream in(plan_path);
-  if (!in) throw grab_tamp::core::InputError({plan_path + ": cannot read the file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  const PlanValidation validation = validatePlan(domain, problem, parsePlan(text.str(), plan_path));
+  const std::string text = grab_tamp::core::readTextFile(plan_path);
+  const PlanValidation validation = validatePlan(domain, problem, parsePlan(text, plan_path));
   std::cout << (validation.valid ? "valid plan\n" : "invalid plan: " + validation.message + "\n");
   return validation.valid ? kSolved : kUnsolvable;
 }

@@ -159,7 +159,7 @@ TEST(Pddl, UnbalancedParenthesesAreReported) {
 }
 
 TEST(Pddl, MissingFileIsNamed) {
-  EXPECT_NE(inputErrorOf([] { loadDomain("/nonexistent/d.pddl"); }).find("/nonexistent/d.pddl: cannot read the file"),
+  EXPECT_NE(inputErrorOf([] { loadDomain("/nonexistent/d.pddl"); }).find("/nonexistent/d.pddl: cannot open file"),
             std::string::npos);
 }
 

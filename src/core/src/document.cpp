@@ -54,19 +54,19 @@ Json yamlToJson(const YAML::Node& node) {
   }
 }
 
-std::string readFile(const std::string& path) {
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+std::string readTextFile(const std::string& path) {
   std::ifstream stream(path);
   if (!stream) throw InputError({path + ": cannot open file"});
   std::stringstream buffer;
   buffer << stream.rdbuf();
   return buffer.str();
 }
-
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
 
 Json parseYamlText(const std::string& text, const std::string& source) {
   try {
@@ -86,7 +86,7 @@ Json parseJsonText(const std::string& text, const std::string& source) {
 }
 
 Json loadDocument(const std::string& path) {
-  const std::string text = readFile(path);
+  const std::string text = readTextFile(path);
   return endsWith(path, ".json") ? parseJsonText(text, path) : parseYamlText(text, path);
 }
 

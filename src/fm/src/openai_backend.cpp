@@ -3,10 +3,8 @@
 // repair prompt for an invalid reply, all within the per-trial budget.
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "backends.h"
@@ -16,14 +14,6 @@ namespace grab_tamp::fm {
 namespace {
 
 using core::Json;
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError({path + ": cannot read the file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string render(std::string text, const std::map<std::string, std::string>& values) {
   for (const auto& [key, value] : values) {
@@ -50,9 +40,9 @@ class OpenAiBackend : public FmBackend {
         normalizer_(predicates, core::loadDocument(settings.resolve(settings.synonyms)), settings.resolve(settings.synonyms),
                     settings.min_similarity),
         schema_(core::loadDocument(settings.resolve("task_spec.schema.json"))),
-        system_prompt_(readFile(settings.resolve(settings.prompts_dir) + "/system.txt")),
-        user_prompt_(readFile(settings.resolve(settings.prompts_dir) + "/user.txt")),
-        repair_prompt_(readFile(settings.resolve(settings.prompts_dir) + "/repair.txt")) {}
+        system_prompt_(core::readTextFile(settings.resolve(settings.prompts_dir) + "/system.txt")),
+        user_prompt_(core::readTextFile(settings.resolve(settings.prompts_dir) + "/user.txt")),
+        repair_prompt_(core::readTextFile(settings.resolve(settings.prompts_dir) + "/repair.txt")) {}
 
   SpecProposal propose(const SpecRequest& request) override {
     SpecProposal proposal;

@@ -1,11 +1,9 @@
 #include "grab_tamp/planning/pddl.h"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 
-#include "grab_tamp/core/input_error.h"
+#include "grab_tamp/core/document.h"
 
 namespace grab_tamp::planning {
 namespace {
@@ -471,14 +469,6 @@ class ProblemParser : ParserBase {
   std::map<std::string, std::string> types_;
 };
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError({path + ": cannot read the file"});
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 }  // namespace
 
 const PredicateSchema* Domain::findPredicate(const std::string& name) const {
@@ -514,9 +504,9 @@ Problem parseProblem(const std::string& text, const std::string& source, const D
   return ProblemParser(source, domain).parse(readSExprs(text, source));
 }
 
-Domain loadDomain(const std::string& path) { return parseDomain(readFile(path), path); }
+Domain loadDomain(const std::string& path) { return parseDomain(core::readTextFile(path), path); }
 
-Problem loadProblem(const std::string& path, const Domain& domain) { return parseProblem(readFile(path), path, domain); }
+Problem loadProblem(const std::string& path, const Domain& domain) { return parseProblem(core::readTextFile(path), path, domain); }
 
 std::vector<TypedName> allObjects(const Domain& domain, const Problem& problem) {
   std::vector<TypedName> objects = domain.constants;

@@ -18,6 +18,8 @@ using Json = nlohmann::json;
 // naming the file (and line for syntax errors).
 Json loadDocument(const std::string& path);
 Json parseYamlText(const std::string& text, const std::string& source);
+// The whole file; throws InputError ("path: cannot open file").
+std::string readTextFile(const std::string& path);
 Json parseJsonText(const std::string& text, const std::string& source);
 
 std::string childPath(const std::string& parent, const std::string& key);
