@@ -21,8 +21,8 @@ add_action_files(DIRECTORY action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)
 
 catkin_package(
-  INCLUDE_DIRS src/core/include src/planning/include src/fm/include
-  LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm
+  INCLUDE_DIRS src/core/include src/planning/include src/fm/include src/sim/include
+  LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs
                  trajectory_msgs actionlib actionlib_msgs)
 
@@ -30,6 +30,7 @@ catkin_package(
 add_subdirectory(src/core)
 add_subdirectory(src/planning)
 add_subdirectory(src/fm)
+add_subdirectory(src/sim)
 add_subdirectory(src/cli)
 add_subdirectory(src/nodes)
 
@@ -39,9 +40,9 @@ endif()
 
 add_subdirectory(scripts/bench)
 
-install(TARGETS grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_ground grab_tamp_plan grab_tamp_build_problem
+install(TARGETS grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_ground grab_tamp_plan grab_tamp_build_problem
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/core/include/ src/planning/include/ src/fm/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY src/core/include/ src/planning/include/ src/fm/include/ src/sim/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -52,3 +52,8 @@ target_link_libraries(test_fm_spec_node grab_tamp_conversions ${GTEST_LIBRARIES}
 target_include_directories(test_fm_spec_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_fm_spec_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
 add_dependencies(test_fm_spec_node fm_spec_node)
+
+# The MuJoCo layer, rendering headless through EGL.
+catkin_add_gtest(test_sim sim/test_sim.cpp)
+target_link_libraries(test_sim grab_tamp_sim grab_tamp_core ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_sim PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -1,0 +1,51 @@
+#pragma once
+// Headless rendering of a model's cameras with Mesa through EGL surfaceless
+// (no display, no window): RGB, metric depth, and segmentation by geom.
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grab_tamp::sim {
+
+// Pinhole intrinsics from the camera's vertical field of view (square pixels).
+struct Intrinsics {
+  int width = 0, height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+};
+Intrinsics intrinsicsFor(const mjModel* model, int camera, int width, int height);
+
+struct CameraImages {
+  Intrinsics intrinsics;
+  std::vector<uint8_t> rgb;   // row-major from the top-left pixel, 3 bytes per pixel
+  std::vector<float> depth;   // metres along the optical axis; 0 where nothing was hit
+  std::vector<int> geom;      // geom id per pixel, -1 for background
+};
+
+class OffscreenRenderer {
+ public:
+  // Throws SimError when no GL context can be made or the model's offscreen
+  // buffer (<visual><global offwidth offheight>) is smaller than the images.
+  OffscreenRenderer(const mjModel* model, int width, int height);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  CameraImages render(mjData* data, const std::string& camera);
+
+ private:
+  void draw(mjData* data, int camera, bool segmentation);
+
+  const mjModel* model_;
+  int width_, height_;
+  struct GlContext;
+  std::unique_ptr<GlContext> gl_;
+  mjvScene scene_;
+  mjvOption option_;
+  mjvCamera camera_;
+  mjrContext context_;
+};
+
+}  // namespace grab_tamp::sim

@@ -1,0 +1,120 @@
+#include "grab_tamp/sim/offscreen_renderer.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <cmath>
+
+#include "grab_tamp/sim/mujoco_model.h"
+
+namespace grab_tamp::sim {
+
+// One EGL context on Mesa's surfaceless platform, current on this thread.
+struct OffscreenRenderer::GlContext {
+  GlContext() {
+    const auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!getPlatformDisplay) throw SimError("EGL: eglGetPlatformDisplayEXT is not available (install libegl-mesa0)");
+    display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLint major = 0, minor = 0;
+    if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
+      throw SimError("EGL: cannot initialize the surfaceless Mesa display (error " + std::to_string(eglGetError()) + ")");
+    const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                 EGL_RED_SIZE,      8,              EGL_GREEN_SIZE,      8,
+                                 EGL_BLUE_SIZE,     8,              EGL_ALPHA_SIZE,      8,
+                                 EGL_DEPTH_SIZE,    24,             EGL_NONE};
+    EGLConfig config;
+    EGLint count = 0;
+    if (!eglChooseConfig(display, attributes, &config, 1, &count) || count < 1)
+      throw SimError("EGL: no RGBA8 + depth24 configuration for OpenGL");
+    eglBindAPI(EGL_OPENGL_API);
+    context = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
+    if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+      throw SimError("EGL: cannot create or bind an OpenGL context (error " + std::to_string(eglGetError()) + ")");
+  }
+  ~GlContext() {
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display, context);
+    eglTerminate(display);
+  }
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+};
+
+Intrinsics intrinsicsFor(const mjModel* model, int camera, int width, int height) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double fovy = model->cam_fovy[camera] * kPi / 180.0;
+  Intrinsics intrinsics;
+  intrinsics.width = width;
+  intrinsics.height = height;
+  intrinsics.fy = 0.5 * height / std::tan(0.5 * fovy);
+  intrinsics.fx = intrinsics.fy;
+  intrinsics.cx = 0.5 * width;
+  intrinsics.cy = 0.5 * height;
+  return intrinsics;
+}
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height)
+    : model_(model), width_(width), height_(height) {
+  if (model->vis.global.offwidth < width || model->vis.global.offheight < height)
+    throw SimError("the model's offscreen buffer is " + std::to_string(model->vis.global.offwidth) + "x" +
+                   std::to_string(model->vis.global.offheight) + ", smaller than the " + std::to_string(width) + "x" +
+                   std::to_string(height) + " images: set <visual><global offwidth=... offheight=.../></visual>");
+  gl_ = std::make_unique<GlContext>();
+  mjv_defaultScene(&scene_);
+  mjv_defaultOption(&option_);
+  mjv_defaultCamera(&camera_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(model, &scene_, 2000);
+  mjr_makeContext(model, &context_, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void OffscreenRenderer::draw(mjData* data, int camera, bool segmentation) {
+  camera_.type = mjCAMERA_FIXED;
+  camera_.fixedcamid = camera;
+  scene_.flags[mjRND_SEGMENT] = segmentation;
+  scene_.flags[mjRND_IDCOLOR] = segmentation;
+  mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjr_render(mjrRect{0, 0, width_, height_}, &scene_, &context_);
+}
+
+CameraImages OffscreenRenderer::render(mjData* data, const std::string& camera_name) {
+  const int camera = requireId(model_, mjOBJ_CAMERA, camera_name);
+  CameraImages images;
+  images.intrinsics = intrinsicsFor(model_, camera, width_, height_);
+  const size_t pixels = static_cast<size_t>(width_) * height_;
+  std::vector<uint8_t> rgb(3 * pixels), ids(3 * pixels);
+  std::vector<float> depth(pixels);
+  draw(data, camera, false);
+  mjr_readPixels(rgb.data(), depth.data(), mjrRect{0, 0, width_, height_}, &context_);
+  draw(data, camera, true);
+  mjr_readPixels(ids.data(), nullptr, mjrRect{0, 0, width_, height_}, &context_);
+
+  // OpenGL reads bottom-up; depth is the non-linear buffer value in [0, 1].
+  const double extent = model_->stat.extent;
+  const double near = model_->vis.map.znear * extent, far = model_->vis.map.zfar * extent;
+  images.rgb.resize(3 * pixels);
+  images.depth.resize(pixels);
+  images.geom.resize(pixels);
+  for (int row = 0; row < height_; ++row) {
+    const size_t from = static_cast<size_t>(height_ - 1 - row) * width_, to = static_cast<size_t>(row) * width_;
+    for (int col = 0; col < width_; ++col) {
+      const size_t source = from + col, target = to + col;
+      for (int c = 0; c < 3; ++c) images.rgb[3 * target + c] = rgb[3 * source + c];
+      const double buffer = depth[source];
+      images.depth[target] = buffer >= 1.0 ? 0.0f : static_cast<float>(near / (1.0 - buffer * (1.0 - near / far)));
+      const int segment = ids[3 * source] + (ids[3 * source + 1] << 8) + (ids[3 * source + 2] << 16) - 1;
+      const bool is_geom = segment >= 0 && segment < scene_.ngeom && scene_.geoms[segment].objtype == mjOBJ_GEOM;
+      images.geom[target] = is_geom ? scene_.geoms[segment].objid : -1;
+    }
+  }
+  return images;
+}
+
+}  // namespace grab_tamp::sim

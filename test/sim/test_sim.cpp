@@ -1,0 +1,175 @@
+// The MuJoCo layer: loading with errors that name their source, the robot
+// model, and headless rendering (RGB, metric depth, segmentation).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "grab_tamp/core/document.h"
+#include "grab_tamp/sim/mujoco_model.h"
+#include "grab_tamp/sim/offscreen_renderer.h"
+
+namespace grab_tamp::test {
+namespace {
+
+using namespace grab_tamp::sim;
+
+const std::string kScenes = GRAB_TAMP_SCENES_DIR;
+
+// The robot on a floor, composed in memory from the files in scenes/robot.
+ModelPtr robotScene() {
+  const std::string scene = R"(<mujoco model="robot_only">
+    <compiler angle="radian" autolimits="true"/>
+    <visual><global offwidth="640" offheight="480"/></visual>
+    <worldbody>
+      <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+      <geom name="floor" type="plane" size="5 5 0.1"/>
+      <include file="robot.xml"/>
+    </worldbody>
+    <actuator><include file="robot_actuators.xml"/></actuator>
+  </mujoco>)";
+  return loadModelFromFiles({{"scene.xml", scene},
+                             {"robot.xml", core::readTextFile(kScenes + "/robot/robot.xml")},
+                             {"robot_actuators.xml", core::readTextFile(kScenes + "/robot/robot_actuators.xml")}},
+                            "scene.xml", "robot scene");
+}
+
+TEST(RobotModel, HasTheGoogleRobotStructure) {
+  const ModelPtr model = robotScene();
+  EXPECT_EQ(model->njnt, 14);  // base x, y, yaw; head pan, tilt; 7 arm joints; 2 fingers
+  EXPECT_EQ(model->nu, 14);
+  for (int i = 1; i <= 7; ++i) {
+    const int joint = requireId(model.get(), mjOBJ_JOINT, "arm_" + std::to_string(i));
+    EXPECT_EQ(model->jnt_type[joint], mjJNT_HINGE);
+    EXPECT_TRUE(model->jnt_limited[joint]);
+  }
+  EXPECT_GE(requireId(model.get(), mjOBJ_CAMERA, "head_camera"), 0);
+  EXPECT_GE(requireId(model.get(), mjOBJ_SITE, "grasp_site"), 0);
+  double mass = 0;
+  for (int body = 0; body < model->nbody; ++body) mass += model->body_mass[body];
+  EXPECT_GT(mass, 70.0);
+  EXPECT_LT(mass, 150.0);
+}
+
+TEST(RobotModel, HoldsItsPostureUnderPositionControl) {
+  const ModelPtr model = robotScene();
+  DataPtr data(mj_makeData(model.get()));
+  const int elbow = requireId(model.get(), mjOBJ_ACTUATOR, "arm_4");
+  data->ctrl[elbow] = 1.0;
+  for (int step = 0; step < 2000; ++step) mj_step(model.get(), data.get());  // 4 s at the default 2 ms
+  const int joint = requireId(model.get(), mjOBJ_JOINT, "arm_4");
+  EXPECT_NEAR(data->qpos[model->jnt_qposadr[joint]], 1.0, 0.05);
+  const int base_x = requireId(model.get(), mjOBJ_JOINT, "base_x");
+  EXPECT_NEAR(data->qpos[model->jnt_qposadr[base_x]], 0.0, 0.01);
+  for (int i = 0; i < model->nq; ++i) EXPECT_TRUE(std::isfinite(data->qpos[i]));
+}
+
+TEST(MujocoModel, MalformedModelsAndMissingNamesAreErrorsNotExits) {
+  try {
+    loadModelFromFiles({{"scene.xml", "<mujoco><worldbody><geom type='sphere' size='oops'/></worldbody></mujoco>"}},
+                       "scene.xml", "variants/broken.yaml");
+    FAIL() << "no error";
+  } catch (const SimError& error) {
+    EXPECT_NE(std::string(error.what()).find("variants/broken.yaml: "), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(loadModelFile("/nonexistent/scene.xml"), SimError);
+  const ModelPtr model = robotScene();
+  try {
+    requireId(model.get(), mjOBJ_JOINT, "arm_8");
+    FAIL() << "no error";
+  } catch (const SimError& error) {
+    EXPECT_STREQ(error.what(), "the model has no joint named 'arm_8'");
+  }
+  installMujocoHandlers();
+  EXPECT_THROW(mju_error("raised by the test"), SimError);  // the default handler would exit(1)
+}
+
+// A camera at the origin looking along +x at a red box whose face is 1.9 m
+// away; a blue box inside a closed "drawer" box beside it.
+const char* kRenderScene = R"(<mujoco>
+  <compiler angle="radian" autolimits="true"/>
+  <visual><global offwidth="640" offheight="480"/><map znear="0.01" zfar="50"/></visual>
+  <worldbody>
+    <light pos="0 0 5" dir="0 0 -1" directional="true"/>
+    <camera name="eye" pos="0 0 0" xyaxes="0 -1 0 0 0 1" fovy="45"/>
+    <geom name="target" type="box" pos="2 0 0" size="0.1 0.4 0.4" rgba="1 0 0 1"/>
+    <geom name="hidden" type="box" pos="2 1.2 0" size="0.1 0.1 0.1" rgba="0 0 1 1"/>
+    <body name="drawer" pos="2 1.2 0">
+      <joint name="drawer_slide" type="slide" axis="0 0 1" range="0 2"/>
+      <geom name="drawer_shell" type="box" pos="-0.2 0 0" size="0.05 0.3 0.3" rgba="0.5 0.4 0.3 1" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+class Rendering : public ::testing::Test {
+ protected:
+  ModelPtr model = loadModelFromFiles({{"scene.xml", kRenderScene}}, "scene.xml", "render test");
+  DataPtr data{mj_makeData(model.get())};
+  OffscreenRenderer renderer{model.get(), 640, 480};
+
+  void SetUp() override { mj_forward(model.get(), data.get()); }
+  bool sees(const CameraImages& images, const std::string& geom) const {
+    const int id = requireId(model.get(), mjOBJ_GEOM, geom);
+    return std::count(images.geom.begin(), images.geom.end(), id) > 0;
+  }
+};
+
+TEST_F(Rendering, DepthAlongTheOpticalAxisMatchesARayCast) {
+  const CameraImages images = renderer.render(data.get(), "eye");
+  const size_t centre = 240 * 640 + 320;
+  const mjtNum origin[3] = {0, 0, 0}, axis[3] = {1, 0, 0};
+  int hit = -1;
+  const mjtNum ray = mj_ray(model.get(), data.get(), origin, axis, nullptr, 1, -1, &hit);
+  EXPECT_EQ(hit, requireId(model.get(), mjOBJ_GEOM, "target"));
+  EXPECT_NEAR(ray, 1.9, 1e-9);
+  EXPECT_NEAR(images.depth[centre], ray, 0.005);
+  EXPECT_EQ(images.geom[centre], hit);
+  EXPECT_GT(images.rgb[3 * centre], 100);  // lit red
+  EXPECT_GT(images.rgb[3 * centre], 2 * images.rgb[3 * centre + 2]);
+  EXPECT_EQ(images.geom[0], -1);  // the top-left corner sees nothing
+  EXPECT_EQ(images.depth[0], 0.0f);
+}
+
+TEST_F(Rendering, IntrinsicsFollowTheFieldOfView) {
+  const Intrinsics intrinsics = renderer.render(data.get(), "eye").intrinsics;
+  EXPECT_NEAR(intrinsics.fy, 240.0 / std::tan(22.5 * 3.14159265358979323846 / 180.0), 1e-9);
+  EXPECT_DOUBLE_EQ(intrinsics.fx, intrinsics.fy);
+  EXPECT_DOUBLE_EQ(intrinsics.cx, 320.0);
+  // The box's left edge (y = +0.4 at depth 1.9) projects to u = cx - fx * 0.4 / 1.9.
+  const CameraImages images = renderer.render(data.get(), "eye");
+  const int target = requireId(model.get(), mjOBJ_GEOM, "target");
+  int left = 640;
+  for (int col = 0; col < 640; ++col)
+    if (images.geom[240 * 640 + col] == target) left = std::min(left, col);
+  EXPECT_NEAR(left, intrinsics.cx - intrinsics.fx * 0.4 / 1.9, 1.5);
+}
+
+TEST_F(Rendering, AnObjectInsideAClosedShellIsInvisibleUntilTheShellMoves) {
+  EXPECT_FALSE(sees(renderer.render(data.get(), "eye"), "hidden"));
+  data->qpos[model->jnt_qposadr[requireId(model.get(), mjOBJ_JOINT, "drawer_slide")]] = 1.0;
+  mj_forward(model.get(), data.get());
+  EXPECT_TRUE(sees(renderer.render(data.get(), "eye"), "hidden"));
+}
+
+TEST(RenderingSetup, TooSmallAnOffscreenBufferIsAClearError) {
+  const ModelPtr model = loadModelFromFiles({{"scene.xml", kRenderScene}}, "scene.xml", "render test");
+  try {
+    OffscreenRenderer renderer(model.get(), 1280, 960);
+    FAIL() << "no error";
+  } catch (const SimError& error) {
+    EXPECT_NE(std::string(error.what()).find("set <visual><global offwidth="), std::string::npos) << error.what();
+  }
+}
+
+TEST(RenderingSetup, TheRobotHeadCameraSeesTheFloor) {
+  const ModelPtr model = robotScene();
+  DataPtr data(mj_makeData(model.get()));
+  mj_forward(model.get(), data.get());
+  OffscreenRenderer renderer(model.get(), 320, 240);
+  const CameraImages images = renderer.render(data.get(), "head_camera");
+  const int floor = requireId(model.get(), mjOBJ_GEOM, "floor");
+  EXPECT_GT(std::count(images.geom.begin(), images.geom.end(), floor), 320 * 240 / 10);
+}
+
+}  // namespace
+}  // namespace grab_tamp::test
