@@ -8,10 +8,12 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_library(grab_tamp_sim
   src/mujoco_model.cpp
   src/offscreen_renderer.cpp
+  src/scene.cpp
+  src/sim_world.cpp
 )
 target_include_directories(grab_tamp_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>
   ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(grab_tamp_sim PUBLIC ${MUJOCO_LIBRARY} PRIVATE OpenGL::EGL)
+target_link_libraries(grab_tamp_sim PUBLIC grab_tamp_core ${MUJOCO_LIBRARY} PRIVATE OpenGL::EGL)
 set_target_properties(grab_tamp_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

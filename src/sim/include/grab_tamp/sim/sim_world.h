@@ -1,0 +1,42 @@
+#pragma once
+// One trial's MuJoCo world: a composed variant, its physics state, the
+// regions' articulations and the scene cameras.
+#include <set>
+#include <string>
+#include <vector>
+
+#include "grab_tamp/sim/offscreen_renderer.h"
+#include "grab_tamp/sim/scene.h"
+
+namespace grab_tamp::sim {
+
+class SimWorld {
+ public:
+  // Composes and loads the variant, then lets it settle. Throws SimError or core::InputError.
+  SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed);
+
+  const SceneDomain& domain() const { return domain_; }
+  const Variant& variant() const { return variant_; }
+  const mjModel* model() const { return scene_.model.get(); }
+  mjData* data() { return data_.get(); }
+  const std::string& mjcf() const { return scene_.mjcf; }
+
+  void step(double seconds);
+  bool isOpen(const std::string& region) const;
+  // Drives the region's articulation open. A drawer carries what stands in
+  // it; afterwards the scene settles. Throws SimError for an unknown region.
+  void openRegion(const std::string& region);
+  std::vector<CameraImages> renderViews();
+
+ private:
+  std::vector<int> objectsIn(const RegionSpec& region);
+  double jointPosition(const std::string& joint) const;
+
+  SceneDomain domain_;
+  Variant variant_;
+  ComposedScene scene_;
+  DataPtr data_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+};
+
+}  // namespace grab_tamp::sim

@@ -1,0 +1,345 @@
+#include "grab_tamp/sim/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+namespace grab_tamp::sim {
+namespace {
+
+using core::Diagnostics;
+using core::FieldReader;
+using core::Json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The size parameters each shape needs (and the optional ones with defaults).
+const std::map<std::string, std::vector<std::string>>& shapeParameters() {
+  static const std::map<std::string, std::vector<std::string>> parameters = {
+      {"vessel", {"radius", "height", "depth"}},    {"stick", {"length", "width", "thickness"}},
+      {"block", {"length", "width", "height"}},     {"disc", {"radius", "thickness"}},
+      {"table", {"length", "width", "height"}},     {"seat", {"length", "width", "height"}},
+      {"driver", {"length", "handle_radius", "shaft_radius", "tip_size"}},
+      {"screw", {"length", "shank_radius", "head_radius", "tip_size"}},
+      {"workpiece", {"length", "width", "height", "hole"}}};
+  return parameters;
+}
+
+std::string fmt(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+std::string vec(std::initializer_list<double> values) {
+  std::string text;
+  for (double v : values) text += (text.empty() ? "" : " ") + fmt(v);
+  return text;
+}
+
+// MJCF for one object's geoms, in the object's frame (z = 0 is where it stands).
+class ShapeWriter {
+ public:
+  explicit ShapeWriter(const ObjectSpec& object) : object_(object), rgba_(rgbaOf(object)) {}
+
+  std::string geoms() {
+    const std::string& shape = object_.shape;
+    if (shape == "vessel") vessel();
+    else if (shape == "stick") box(s("length") / 2, s("width") / 2, s("thickness") / 2, 0, 0, s("thickness") / 2);
+    else if (shape == "block") box(s("length") / 2, s("width") / 2, s("height") / 2, 0, 0, s("height") / 2);
+    else if (shape == "disc") flatCylinder(s("radius"), s("thickness") / 2, s("thickness") / 2);
+    else if (shape == "table") table();
+    else if (shape == "seat") seat();
+    else if (shape == "driver") driver();
+    else if (shape == "screw") screw();
+    else if (shape == "workpiece") workpiece();
+    return text_;
+  }
+
+ private:
+  double s(const std::string& key) const { return object_.size.at(key); }
+  double s(const std::string& key, double fallback) const {
+    const auto found = object_.size.find(key);
+    return found == object_.size.end() ? fallback : found->second;
+  }
+  static std::string rgbaOf(const ObjectSpec& object) {
+    std::string text;
+    for (double c : object.rgba) text += (text.empty() ? "" : " ") + fmt(c);
+    return text;
+  }
+  std::string name() { return object_.id + "/" + std::to_string(parts_++); }
+
+  void box(double hx, double hy, double hz, double x, double y, double z, double yaw = 0) {
+    text_ += "<geom name=\"" + name() + "\" type=\"box\" size=\"" + vec({hx, hy, hz}) + "\" pos=\"" + vec({x, y, z}) +
+             "\" euler=\"0 0 " + fmt(yaw) + "\" rgba=\"" + rgba_ + "\"/>";
+  }
+  void cylinder(double radius, double half_height, double x, double y, double z, const std::string& euler = "0 0 0") {
+    text_ += "<geom name=\"" + name() + "\" type=\"cylinder\" size=\"" + vec({radius, half_height}) + "\" pos=\"" +
+             vec({x, y, z}) + "\" euler=\"" + euler + "\" rgba=\"" + rgba_ + "\"/>";
+  }
+
+  // Thin cylinders sink into boxes under MuJoCo's convex collision, so a flat
+  // disc is drawn as a cylinder and collides as the box inscribed in it
+  // (in geom group 3, which is not rendered).
+  void flatCylinder(double radius, double half_height, double z) {
+    text_ += "<geom name=\"" + name() + "\" type=\"cylinder\" size=\"" + vec({radius, half_height}) + "\" pos=\"" +
+             vec({0, 0, z}) + "\" contype=\"0\" conaffinity=\"0\" rgba=\"" + rgba_ + "\"/>";
+    text_ += "<geom name=\"" + name() + "\" type=\"box\" group=\"3\" size=\"" + vec({0.7 * radius, 0.7 * radius, half_height}) +
+             "\" pos=\"" + vec({0, 0, z}) + "\" rgba=\"0 0 0 0\"/>";
+  }
+
+  // A true cavity: a solid bottom and a ring of wall segments around the opening.
+  void vessel() {
+    const double radius = s("radius"), height = s("height"), depth = s("depth"), wall = s("wall", 0.004);
+    const double bottom = height - depth;
+    flatCylinder(radius, bottom / 2, bottom / 2);
+    constexpr int kSegments = 16;
+    const double half_chord = radius * std::sin(kPi / kSegments) * 1.08;
+    for (int i = 0; i < kSegments; ++i) {
+      const double angle = 2 * kPi * i / kSegments;
+      const double r = radius - wall / 2;
+      box(wall / 2, half_chord, depth / 2, r * std::cos(angle), r * std::sin(angle), bottom + depth / 2, angle);
+    }
+  }
+
+  void table() {
+    const double length = s("length"), width = s("width"), height = s("height"), top = 0.02, leg = 0.025;
+    box(length / 2, width / 2, top / 2, 0, 0, height - top / 2);
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0})
+        box(leg, leg, (height - top) / 2, sx * (length / 2 - leg), sy * (width / 2 - leg), (height - top) / 2);
+  }
+
+  void seat() {
+    const double length = s("length"), width = s("width"), height = s("height");
+    box(length / 2, width / 2, height / 2, 0, 0, height / 2);
+    box(0.05, width / 2, 0.25, -length / 2 + 0.05, 0, height + 0.25);  // the backrest, at -x
+  }
+
+  // Lying along +x: handle, shaft, and the tip at the far end.
+  void driver() {
+    const double length = s("length"), handle = s("handle_radius"), shaft = s("shaft_radius");
+    const double handle_length = 0.45 * length, shaft_length = length - handle_length;
+    cylinder(handle, handle_length / 2, handle_length / 2, 0, handle, "0 1.5708 0");
+    cylinder(shaft, shaft_length / 2, handle_length + shaft_length / 2, 0, handle, "0 1.5708 0");
+  }
+
+  // Standing: the shank below, the head (with its recess type in `tip`) on top.
+  void screw() {
+    const double length = s("length"), shank = s("shank_radius"), head = s("head_radius"), head_height = 0.003;
+    cylinder(shank, (length - head_height) / 2, 0, 0, (length - head_height) / 2);
+    cylinder(head, head_height / 2, 0, 0, length - head_height / 2);
+  }
+
+  // A block with a square hole through its top (the marked fastening target).
+  void workpiece() {
+    const double length = s("length"), width = s("width"), height = s("height"), hole = s("hole");
+    const double side_x = (length - hole) / 4, side_y = (width - hole) / 4;
+    box(side_x, width / 2, height / 2, -(hole / 2 + side_x), 0, height / 2);
+    box(side_x, width / 2, height / 2, hole / 2 + side_x, 0, height / 2);
+    box(hole / 2, side_y, height / 2, 0, -(hole / 2 + side_y), height / 2);
+    box(hole / 2, side_y, height / 2, 0, hole / 2 + side_y, height / 2);
+  }
+
+  const ObjectSpec& object_;
+  std::string rgba_, text_;
+  int parts_ = 0;
+};
+
+bool movable(const ObjectSpec& object) { return object.shape != "table" && object.shape != "seat" && object.shape != "workpiece"; }
+
+std::string readDomainFile(const SceneDomain& domain, const std::string& file) { return core::readTextFile(domain.dir + "/" + file); }
+
+// The scene before objects: robot and fixtures, to find the regions' sites.
+std::string mainFile(const SceneDomain& domain, const std::string& objects) {
+  return "<mujoco model=\"" + domain.name + "\">\n"
+         "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+         "  <option timestep=\"0.002\" cone=\"elliptic\"/>\n"
+         "  <visual><global offwidth=\"" + std::to_string(domain.width) + "\" offheight=\"" + std::to_string(domain.height) +
+         "\"/><map znear=\"0.01\"/></visual>\n"
+         "  <worldbody>\n    <include file=\"robot.xml\"/>\n    <include file=\"fixtures.xml\"/>\n" + objects +
+         "  </worldbody>\n  <actuator><include file=\"robot_actuators.xml\"/></actuator>\n</mujoco>\n";
+}
+
+}  // namespace
+
+const RegionSpec* SceneDomain::findRegion(const std::string& id) const {
+  for (const auto& region : regions)
+    if (region.id == id) return &region;
+  return nullptr;
+}
+
+SceneDomain SceneDomain::load(const std::string& scenes_dir, const std::string& name) {
+  const std::string path = scenes_dir + "/" + name + "/domain.yaml";
+  const Json document = core::loadDocument(path);
+  Diagnostics diagnostics(path);
+  FieldReader root(document, "", diagnostics);
+  diagnostics.throwIfAny();
+  root.rejectUnknownKeys({"name", "fixtures", "image", "cameras", "regions"});
+  SceneDomain domain;
+  domain.name = root.requiredString("name");
+  domain.dir = scenes_dir + "/" + name;
+  domain.fixtures = root.requiredString("fixtures");
+  domain.cameras = root.stringList("cameras", true);
+  if (root.has("image")) {
+    FieldReader image(document.at("image"), "image", diagnostics);
+    image.rejectUnknownKeys({"width", "height"});
+    domain.width = static_cast<int>(image.optionalInteger("width").value_or(640));
+    domain.height = static_cast<int>(image.optionalInteger("height").value_or(480));
+  }
+  const Json* regions = root.has("regions") ? &document.at("regions") : nullptr;
+  if (!regions || !regions->is_object()) diagnostics.add("regions", "must map region ids to {kind, site, area, height, joint, open}");
+  diagnostics.throwIfAny();
+  for (auto it = regions->begin(); it != regions->end(); ++it) {
+    FieldReader entry(it.value(), core::childPath("regions", it.key()), diagnostics);
+    entry.rejectUnknownKeys({"kind", "site", "area", "height", "joint", "open"});
+    RegionSpec region;
+    region.id = it.key();
+    region.kind = entry.requiredString("kind");
+    region.site = entry.requiredString("site");
+    region.joint = entry.optionalString("joint", "");
+    region.open = entry.optionalNumber("open", 0.0);
+    region.height = entry.optionalNumber("height", region.height);
+    const Json& area = entry.array("area", true);
+    if (area.size() == 2 && area[0].is_number() && area[1].is_number()) {
+      region.area[0] = area[0];
+      region.area[1] = area[1];
+    } else {
+      diagnostics.add(core::childPath(entry.path(), "area"), "must be [half_x, half_y] in metres");
+    }
+    domain.regions.push_back(region);
+  }
+  diagnostics.throwIfAny();
+  return domain;
+}
+
+const ObjectSpec* Variant::findObject(const std::string& id) const {
+  for (const auto& object : objects)
+    if (object.id == id) return &object;
+  return nullptr;
+}
+
+Variant Variant::load(const std::string& path, const SceneDomain& domain) {
+  const Json document = core::loadDocument(path);
+  Diagnostics diagnostics(path);
+  FieldReader root(document, "", diagnostics);
+  diagnostics.throwIfAny();
+  root.rejectUnknownKeys({"domain", "description", "feasible", "infeasible", "jitter", "objects", "goals"});
+  Variant variant;
+  variant.source = path;
+  variant.id = std::filesystem::path(path).stem().string();
+  variant.domain = root.requiredString("domain");
+  if (variant.domain != domain.name) diagnostics.add("domain", "is '" + variant.domain + "', not '" + domain.name + "'");
+  variant.feasible = root.optionalBool("feasible", true);
+  if (root.has("infeasible")) {
+    FieldReader infeasible(document.at("infeasible"), "infeasible", diagnostics);
+    infeasible.rejectUnknownKeys({"kind", "reason"});
+    variant.infeasible_kind = infeasible.requiredString("kind");
+    variant.reason = infeasible.requiredString("reason");
+    const std::vector<std::string> kinds{"absent", "incompatible", "conflict"};
+    if (std::find(kinds.begin(), kinds.end(), variant.infeasible_kind) == kinds.end())
+      diagnostics.add("infeasible.kind", "must be absent, incompatible or conflict");
+  }
+  if (variant.feasible == root.has("infeasible"))
+    diagnostics.add("infeasible", variant.feasible ? "given for a feasible variant" : "is required when feasible is false");
+  if (root.has("jitter")) {
+    FieldReader jitter(document.at("jitter"), "jitter", diagnostics);
+    jitter.rejectUnknownKeys({"position", "yaw"});
+    variant.jitter_position = jitter.optionalNumber("position", 0.0);
+    variant.jitter_yaw = jitter.optionalNumber("yaw", 0.0);
+  }
+  const Json& objects = root.array("objects", true);
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const std::string field = core::indexPath("objects", i);
+    FieldReader entry(objects[i], field, diagnostics);
+    entry.rejectUnknownKeys({"id", "category", "shape", "region", "at", "yaw", "size", "tip", "rgba"});
+    ObjectSpec object;
+    object.id = entry.requiredString("id");
+    object.category = entry.requiredString("category");
+    object.shape = entry.requiredString("shape");
+    object.region = entry.requiredString("region");
+    object.yaw = entry.optionalNumber("yaw", 0.0);
+    object.tip = entry.optionalString("tip", "");
+    if (!object.region.empty() && !domain.findRegion(object.region))
+      diagnostics.add(core::childPath(field, "region"), "region '" + object.region + "' does not exist in " + domain.name);
+    const Json& at = entry.array("at", false);
+    if (at.size() == 2 && at[0].is_number() && at[1].is_number()) {
+      object.x = at[0];
+      object.y = at[1];
+    } else if (!at.empty()) {
+      diagnostics.add(core::childPath(field, "at"), "must be [x, y] in the region's frame");
+    }
+    if (entry.has("rgba")) object.rgba = objects[i].at("rgba").get<std::vector<double>>();
+    const auto shape = shapeParameters().find(object.shape);
+    if (shape == shapeParameters().end()) {
+      diagnostics.add(core::childPath(field, "shape"), "unknown shape '" + object.shape + "'");
+    } else if (entry.has("size") && objects[i].at("size").is_object()) {
+      for (auto it = objects[i].at("size").begin(); it != objects[i].at("size").end(); ++it) {
+        if (it.value().is_number() && it.value().get<double>() > 0) object.size[it.key()] = it.value();
+        else diagnostics.add(core::childPath(field, "size." + it.key()), "must be a positive length in metres");
+      }
+      for (const auto& needed : shape->second)
+        if (!object.size.count(needed)) diagnostics.add(core::childPath(field, "size." + needed), "is required for a " + object.shape);
+    } else {
+      diagnostics.add(core::childPath(field, "size"), "is required: a map of the shape's dimensions");
+    }
+    if (variant.findObject(object.id)) diagnostics.add(core::childPath(field, "id"), "duplicate object id '" + object.id + "'");
+    variant.objects.push_back(object);
+  }
+  variant.goals = root.has("goals") ? document.at("goals") : Json::array();
+  diagnostics.throwIfAny();
+  return variant;
+}
+
+std::vector<std::string> variantPaths(const std::string& scenes_dir, const std::string& domain) {
+  std::vector<std::string> paths;
+  const std::filesystem::path folder = std::filesystem::path(scenes_dir) / domain / "variants";
+  if (std::filesystem::is_directory(folder))
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+      if (entry.path().extension() == ".yaml") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& domain, const Variant& variant, unsigned seed) {
+  std::map<std::string, std::string> files{{"robot.xml", core::readTextFile(scenes_dir + "/robot/robot.xml")},
+                                           {"robot_actuators.xml", core::readTextFile(scenes_dir + "/robot/robot_actuators.xml")},
+                                           {"fixtures.xml", readDomainFile(domain, domain.fixtures)},
+                                           {"scene.xml", mainFile(domain, "")}};
+  const ModelPtr bare = loadModelFromFiles(files, "scene.xml", domain.dir + "/" + domain.fixtures);
+  DataPtr data(mj_makeData(bare.get()));
+  mj_forward(bare.get(), data.get());
+
+  std::mt19937 rng(seed);
+  const auto jitter = [&](double bound) { return bound > 0 ? std::uniform_real_distribution<double>(-bound, bound)(rng) : 0.0; };
+  std::string objects;
+  for (const auto& object : variant.objects) {
+    const RegionSpec& region = *domain.findRegion(object.region);
+    const double* site = data->site_xpos + 3 * requireId(bare.get(), mjOBJ_SITE, region.site);
+    const double x = std::clamp(object.x + jitter(variant.jitter_position), -region.area[0], region.area[0]);
+    const double y = std::clamp(object.y + jitter(variant.jitter_position), -region.area[1], region.area[1]);
+    const double yaw = object.yaw + jitter(variant.jitter_yaw);
+    objects += "    <body name=\"" + object.id + "\" pos=\"" + vec({site[0] + x, site[1] + y, site[2] + 0.002}) +
+               "\" euler=\"0 0 " + fmt(yaw) + "\">";
+    if (movable(object)) objects += "<freejoint name=\"" + object.id + "/free\"/>";
+    objects += ShapeWriter(object).geoms() + "</body>\n";
+  }
+  ComposedScene scene;
+  scene.mjcf = mainFile(domain, objects);
+  files["scene.xml"] = scene.mjcf;
+  scene.model = loadModelFromFiles(files, "scene.xml", variant.source);
+  return scene;
+}
+
+std::string objectOfGeom(const mjModel* model, int geom) {
+  const char* name = mj_id2name(model, mjOBJ_GEOM, geom);
+  if (!name) return "";
+  const std::string text = name;
+  const size_t slash = text.find('/');
+  return slash == std::string::npos ? "" : text.substr(0, slash);
+}
+
+}  // namespace grab_tamp::sim

@@ -1,0 +1,84 @@
+#include "grab_tamp/sim/sim_world.h"
+
+#include <cmath>
+
+namespace grab_tamp::sim {
+namespace {
+
+constexpr double kSettleSeconds = 0.5;
+constexpr double kOpenSeconds = 0.6;
+
+}  // namespace
+
+SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed)
+    : domain_(SceneDomain::load(scenes_dir, domain)),
+      variant_(Variant::load(scenes_dir + "/" + domain + "/variants/" + variant + ".yaml", domain_)),
+      scene_(composeScene(scenes_dir, domain_, variant_, seed)),
+      data_(mj_makeData(scene_.model.get())) {
+  mj_forward(model(), data());
+  step(kSettleSeconds);
+}
+
+void SimWorld::step(double seconds) {
+  const int steps = static_cast<int>(std::ceil(seconds / model()->opt.timestep));
+  for (int i = 0; i < steps; ++i) mj_step(model(), data());
+}
+
+double SimWorld::jointPosition(const std::string& joint) const {
+  return data_->qpos[model()->jnt_qposadr[requireId(model(), mjOBJ_JOINT, joint)]];
+}
+
+bool SimWorld::isOpen(const std::string& id) const {
+  const RegionSpec* region = domain_.findRegion(id);
+  if (!region) throw SimError("there is no region '" + id + "' in " + domain_.name);
+  return region->joint.empty() || std::abs(jointPosition(region->joint) - region->open) < 0.05 * std::abs(region->open);
+}
+
+// The free objects whose centre is above the region's floor, within its area.
+std::vector<int> SimWorld::objectsIn(const RegionSpec& region) {
+  const double* site = data_->site_xpos + 3 * requireId(model(), mjOBJ_SITE, region.site);
+  std::vector<int> bodies;
+  for (const auto& object : variant_.objects) {
+    const int body = requireId(model(), mjOBJ_BODY, object.id);
+    const double* p = data_->xpos + 3 * body;
+    const bool inside = std::abs(p[0] - site[0]) <= region.area[0] + 0.05 && std::abs(p[1] - site[1]) <= region.area[1] + 0.05 &&
+                        p[2] >= site[2] - 0.02 && p[2] <= site[2] + region.height;
+    if (inside && model()->body_jntnum[body] == 1 && model()->jnt_type[model()->body_jntadr[body]] == mjJNT_FREE)
+      bodies.push_back(body);
+  }
+  return bodies;
+}
+
+void SimWorld::openRegion(const std::string& id) {
+  const RegionSpec* region = domain_.findRegion(id);
+  if (!region) throw SimError("there is no region '" + id + "' in " + domain_.name);
+  if (region->joint.empty() || isOpen(id)) return;
+  const int joint = requireId(model(), mjOBJ_JOINT, region->joint);
+  const int address = model()->jnt_qposadr[joint];
+  const bool slides = model()->jnt_type[joint] == mjJNT_SLIDE;
+  const std::vector<int> carried = slides ? objectsIn(*region) : std::vector<int>{};
+  const double* axis = data_->xaxis + 3 * joint;  // world frame
+  const double world_axis[3] = {axis[0], axis[1], axis[2]};
+  const int steps = static_cast<int>(kOpenSeconds / model()->opt.timestep);
+  const double start = data_->qpos[address], delta = (region->open - start) / steps;
+  for (int i = 0; i < steps; ++i) {
+    data_->qpos[address] += delta;
+    data_->qvel[model()->jnt_dofadr[joint]] = 0;
+    for (int body : carried) {  // a drawer's contents move with it, as if by friction
+      const int free = model()->jnt_qposadr[model()->body_jntadr[body]];
+      for (int k = 0; k < 3; ++k) data_->qpos[free + k] += delta * world_axis[k];
+    }
+    mj_step(model(), data());
+  }
+  scene_.model->qpos_spring[address] = region->open;  // the articulation's spring now holds it open
+  step(kSettleSeconds);
+}
+
+std::vector<CameraImages> SimWorld::renderViews() {
+  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model(), domain_.width, domain_.height);
+  std::vector<CameraImages> views;
+  for (const auto& camera : domain_.cameras) views.push_back(renderer_->render(data(), camera));
+  return views;
+}
+
+}  // namespace grab_tamp::sim

@@ -1,0 +1,113 @@
+// Every variant composes, loads and renders; hidden objects stay unseen until
+// their region is opened; poses are jittered reproducibly; bad variant files
+// get messages that name the file and field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "core/test_support.h"
+#include "grab_tamp/sim/sim_world.h"
+
+namespace grab_tamp::test {
+namespace {
+
+using namespace grab_tamp::sim;
+
+const std::string kScenes = GRAB_TAMP_SCENES_DIR;
+
+// The objects with at least one pixel in any view.
+std::set<std::string> seenObjects(SimWorld& world) {
+  std::set<std::string> seen;
+  for (const auto& view : world.renderViews())
+    for (int geom : view.geom)
+      if (geom >= 0) seen.insert(objectOfGeom(world.model(), geom));
+  seen.erase("");
+  return seen;
+}
+
+std::string variantName(const std::string& path) { return path.substr(path.rfind('/') + 1, path.size() - path.rfind('/') - 6); }
+
+class EveryKitchenVariant : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryKitchenVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
+  SimWorld world(kScenes, "kitchen", GetParam(), 7);
+  std::set<std::string> hidden_regions;
+  for (const auto& object : world.variant().objects)
+    if (!world.isOpen(object.region)) hidden_regions.insert(object.region);
+  std::set<std::string> seen = seenObjects(world);
+  for (const auto& object : world.variant().objects) {
+    const bool hidden = hidden_regions.count(object.region) > 0;
+    EXPECT_EQ(seen.count(object.id) > 0, !hidden) << object.id << " in " << object.region;
+  }
+  for (const auto& region : hidden_regions) world.openRegion(region);
+  seen = seenObjects(world);
+  for (const auto& object : world.variant().objects) EXPECT_TRUE(seen.count(object.id)) << object.id << " after opening";
+  // Nothing fell out of its region while the regions opened.
+  for (const auto& object : world.variant().objects) {
+    const RegionSpec& region = *world.domain().findRegion(object.region);
+    const double* site = world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, region.site);
+    const double* at = world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, object.id);
+    EXPECT_LT(std::abs(at[0] - site[0]), region.area[0] + 0.05) << object.id;
+    EXPECT_LT(std::abs(at[1] - site[1]), region.area[1] + 0.05) << object.id;
+    EXPECT_GT(at[2], site[2] - 0.02) << object.id;
+  }
+}
+
+std::vector<std::string> kitchenVariants() {
+  std::vector<std::string> names;
+  for (const auto& path : variantPaths(kScenes, "kitchen")) names.push_back(variantName(path));
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Kitchen, EveryKitchenVariant, ::testing::ValuesIn(kitchenVariants()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Variants, KitchenHasSixFeasibleAndSixInfeasibleWithReasons) {
+  const SceneDomain domain = SceneDomain::load(kScenes, "kitchen");
+  int feasible = 0, infeasible = 0;
+  for (const auto& path : variantPaths(kScenes, "kitchen")) {
+    const Variant variant = Variant::load(path, domain);
+    (variant.feasible ? feasible : infeasible)++;
+    EXPECT_EQ(variant.feasible, variant.reason.empty()) << path;
+    EXPECT_FALSE(variant.goals.empty()) << path;
+  }
+  EXPECT_EQ(feasible, 6);
+  EXPECT_EQ(infeasible, 6);
+}
+
+TEST(Variants, TheSeedJittersPosesReproduciblyWithinBounds) {
+  const auto position = [](unsigned seed) {
+    SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", seed);
+    const int body = requireId(world.model(), mjOBJ_BODY, "cup_a");
+    return std::vector<double>(world.data()->xpos + 3 * body, world.data()->xpos + 3 * body + 3);
+  };
+  const auto first = position(3), again = position(3), other = position(4);
+  EXPECT_EQ(first, again);
+  EXPECT_NE(first, other);
+  EXPECT_NEAR(first[0], other[0], 0.021);  // jitter: 0.01 m each way
+  EXPECT_NEAR(first[1], other[1], 0.021);
+}
+
+TEST(Variants, BadFilesNameTheFileAndField) {
+  const SceneDomain domain = SceneDomain::load(kScenes, "kitchen");
+  const std::string path = ::testing::TempDir() + "broken_variant.yaml";
+  std::ofstream(path) << "domain: kitchen\nfeasible: false\nobjects:\n"
+                         "  - {id: cup_1, category: cup, shape: vessel, region: D9, size: {radius: 0.04, height: 0.1}}\n"
+                         "  - {id: cup_1, category: cup, shape: vessel, region: D1, size: {radius: -1, height: 0.1, depth: 0.05}}\n"
+                         "  - {id: pot_1, category: pot, shape: teapot, region: D1, size: {radius: 0.1}}\n";
+  const std::string errors = inputErrorOf([&] { Variant::load(path, domain); });
+  EXPECT_NE(errors.find(path + ": objects[0].region: region 'D9' does not exist in kitchen"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(path + ": objects[0].size.depth: is required for a vessel"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(path + ": objects[2].shape: unknown shape 'teapot'"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(path + ": objects[1].size.radius: must be a positive length"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(path + ": objects[1].id: duplicate object id 'cup_1'"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(path + ": infeasible: is required when feasible is false"), std::string::npos) << errors;
+  EXPECT_NE(inputErrorOf([&] { SimWorld(kScenes, "kitchen", "k99_missing", 1); }).find("k99_missing.yaml: cannot open file"),
+            std::string::npos);
+  EXPECT_THROW(SimWorld(kScenes, "kitchen", "k01_counter_and_d1", 1).openRegion("D7"), SimError);
+}
+
+}  // namespace
+}  // namespace grab_tamp::test
