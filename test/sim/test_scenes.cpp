@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "core/test_support.h"
@@ -29,10 +30,14 @@ std::set<std::string> seenObjects(SimWorld& world) {
 
 std::string variantName(const std::string& path) { return path.substr(path.rfind('/') + 1, path.size() - path.rfind('/') - 6); }
 
-class EveryKitchenVariant : public ::testing::TestWithParam<std::string> {};
+struct DomainVariant {
+  std::string domain, variant;
+};
 
-TEST_P(EveryKitchenVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
-  SimWorld world(kScenes, "kitchen", GetParam(), 7);
+class EveryVariant : public ::testing::TestWithParam<DomainVariant> {};
+
+TEST_P(EveryVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
+  SimWorld world(kScenes, GetParam().domain, GetParam().variant, 7);
   std::set<std::string> hidden_regions;
   for (const auto& object : world.variant().objects)
     if (!world.isOpen(object.region)) hidden_regions.insert(object.region);
@@ -55,26 +60,32 @@ TEST_P(EveryKitchenVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
   }
 }
 
-std::vector<std::string> kitchenVariants() {
-  std::vector<std::string> names;
-  for (const auto& path : variantPaths(kScenes, "kitchen")) names.push_back(variantName(path));
-  return names;
+const std::vector<std::string> kDomains{"kitchen", "living_room", "workshop"};
+
+std::vector<DomainVariant> allVariants() {
+  std::vector<DomainVariant> all;
+  for (const auto& domain : kDomains)
+    for (const auto& path : variantPaths(kScenes, domain)) all.push_back({domain, variantName(path)});
+  return all;
 }
 
-INSTANTIATE_TEST_SUITE_P(Kitchen, EveryKitchenVariant, ::testing::ValuesIn(kitchenVariants()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Scenes, EveryVariant, ::testing::ValuesIn(allVariants()),
+                         [](const auto& info) { return info.param.variant; });
 
-TEST(Variants, KitchenHasSixFeasibleAndSixInfeasibleWithReasons) {
-  const SceneDomain domain = SceneDomain::load(kScenes, "kitchen");
-  int feasible = 0, infeasible = 0;
-  for (const auto& path : variantPaths(kScenes, "kitchen")) {
-    const Variant variant = Variant::load(path, domain);
-    (variant.feasible ? feasible : infeasible)++;
-    EXPECT_EQ(variant.feasible, variant.reason.empty()) << path;
-    EXPECT_FALSE(variant.goals.empty()) << path;
+// Table I of the paper: Kitchen 6 / 6, Living Room 6 / 4, Workshop 8 / 2.
+TEST(Variants, ThirtyTwoVariantsWithTheirGroundTruth) {
+  const std::map<std::string, std::pair<int, int>> expected{{"kitchen", {6, 6}}, {"living_room", {6, 4}}, {"workshop", {8, 2}}};
+  for (const auto& [name, counts] : expected) {
+    const SceneDomain domain = SceneDomain::load(kScenes, name);
+    int feasible = 0, infeasible = 0;
+    for (const auto& path : variantPaths(kScenes, name)) {
+      const Variant variant = Variant::load(path, domain);
+      (variant.feasible ? feasible : infeasible)++;
+      EXPECT_EQ(variant.feasible, variant.reason.empty()) << path;
+      EXPECT_FALSE(variant.goals.empty()) << path;
+    }
+    EXPECT_EQ(std::make_pair(feasible, infeasible), counts) << name;
   }
-  EXPECT_EQ(feasible, 6);
-  EXPECT_EQ(infeasible, 6);
 }
 
 TEST(Variants, TheSeedJittersPosesReproduciblyWithinBounds) {

@@ -1,6 +1,7 @@
 #include "grab_tamp/sim/scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -255,12 +256,19 @@ Variant Variant::load(const std::string& path, const SceneDomain& domain) {
   for (size_t i = 0; i < objects.size(); ++i) {
     const std::string field = core::indexPath("objects", i);
     FieldReader entry(objects[i], field, diagnostics);
-    entry.rejectUnknownKeys({"id", "category", "shape", "region", "at", "yaw", "size", "tip", "rgba"});
+    entry.rejectUnknownKeys({"id", "category", "shape", "region", "on", "at", "yaw", "size", "tip", "rgba"});
     ObjectSpec object;
     object.id = entry.requiredString("id");
     object.category = entry.requiredString("category");
     object.shape = entry.requiredString("shape");
-    object.region = entry.requiredString("region");
+    object.on = entry.optionalString("on", "");
+    if (object.on.empty()) {
+      object.region = entry.requiredString("region");
+    } else if (const ObjectSpec* support = variant.findObject(object.on); support && support->shape == "table") {
+      object.region = support->region;
+    } else {
+      diagnostics.add(core::childPath(field, "on"), "'" + object.on + "' is not a table listed before " + object.id);
+    }
     object.yaw = entry.optionalNumber("yaw", 0.0);
     object.tip = entry.optionalString("tip", "");
     if (!object.region.empty() && !domain.findRegion(object.region))
@@ -316,14 +324,17 @@ ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& dom
   std::mt19937 rng(seed);
   const auto jitter = [&](double bound) { return bound > 0 ? std::uniform_real_distribution<double>(-bound, bound)(rng) : 0.0; };
   std::string objects;
+  std::map<std::string, std::array<double, 3>> top_of;  // where things stand on each table
   for (const auto& object : variant.objects) {
     const RegionSpec& region = *domain.findRegion(object.region);
     const double* site = data->site_xpos + 3 * requireId(bare.get(), mjOBJ_SITE, region.site);
+    const std::array<double, 3> base = object.on.empty() ? std::array<double, 3>{site[0], site[1], site[2]} : top_of.at(object.on);
     const double x = std::clamp(object.x + jitter(variant.jitter_position), -region.area[0], region.area[0]);
     const double y = std::clamp(object.y + jitter(variant.jitter_position), -region.area[1], region.area[1]);
     const double yaw = object.yaw + jitter(variant.jitter_yaw);
-    objects += "    <body name=\"" + object.id + "\" pos=\"" + vec({site[0] + x, site[1] + y, site[2] + 0.002}) +
-               "\" euler=\"0 0 " + fmt(yaw) + "\">";
+    const std::array<double, 3> at{base[0] + x, base[1] + y, base[2] + 0.002};
+    if (object.shape == "table") top_of[object.id] = {at[0], at[1], at[2] + object.size.at("height")};
+    objects += "    <body name=\"" + object.id + "\" pos=\"" + vec({at[0], at[1], at[2]}) + "\" euler=\"0 0 " + fmt(yaw) + "\">";
     if (movable(object)) objects += "<freejoint name=\"" + object.id + "/free\"/>";
     objects += ShapeWriter(object).geoms() + "</body>\n";
   }

@@ -34,6 +34,7 @@ struct SceneDomain {
 
 struct ObjectSpec {
   std::string id, category, shape, region;
+  std::string on;                       // another object it stands on (a table); its region is then that object's
   double x = 0, y = 0, yaw = 0;         // in the region's frame, metres and radians
   std::map<std::string, double> size;   // shape parameters (metres)
   std::string tip;                      // drivers and screws: phillips, flat
