@@ -6,7 +6,8 @@
      are placed on. Closed drawers sit inside the counter and closed doors
      cover the cabinets, so what is in them cannot be seen. Each articulation
      is a spring towards its reference (closed); opening a region moves the
-     reference to the open position. -->
+     reference to the open position. The bin's lid collides with the robot
+     only (contype 4, conaffinity 2), not with the bin it rests on. -->
 <mujocoinclude>
   <geom name="floor" type="plane" size="6 6 0.1" rgba="0.78 0.76 0.72 1"/>
   <light name="ceiling" pos="0.6 0 3" dir="0 0 -1" diffuse="0.7 0.7 0.7" directional="true"/>
@@ -74,7 +75,7 @@
   <site name="region_B1" pos="0.75 -0.95 0.02" size="0.01"/>
   <body name="B1_lid" pos="0.91 -0.95 0.27">
     <joint name="B1_hinge" type="hinge" axis="0 1 0" range="0 1.9" damping="3" stiffness="200"/>
-    <geom name="B1_lid_panel" type="box" size="0.165 0.17 0.01" pos="-0.165 0 0" rgba="0.25 0.35 0.3 1"/>
+    <geom name="B1_lid_panel" type="box" size="0.165 0.17 0.01" pos="-0.165 0 0" rgba="0.25 0.35 0.3 1" contype="4" conaffinity="2"/>
   </body>
 
   <!-- The table with the two places where dishes are served. -->

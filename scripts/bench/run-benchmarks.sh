@@ -3,7 +3,7 @@
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 "$repo/scripts/build.sh" Release > /dev/null
-for bench in bench_grounding bench_planner; do
+for bench in bench_grounding bench_planner bench_sim; do
   "$repo/.ws/devel/lib/grab_tamp/$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_display_aggregates_only=true "$@"
 done

@@ -120,7 +120,7 @@ objects:
   category: cup
   shape: vessel
   region: C2
-  at: [0.0, -0.15]
+  at: [0.0, -0.17]
   yaw: 0.0
   size:
     radius: 0.042

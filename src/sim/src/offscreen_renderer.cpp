@@ -80,6 +80,11 @@ void OffscreenRenderer::draw(mjData* data, int camera, bool segmentation) {
   camera_.fixedcamid = camera;
   scene_.flags[mjRND_SEGMENT] = segmentation;
   scene_.flags[mjRND_IDCOLOR] = segmentation;
+  // Shadows and reflections cost a pass each per light in Mesa's software
+  // renderer and tell perception nothing; the images are lit, not shadowed.
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
   mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   mjr_render(mjrRect{0, 0, width_, height_}, &scene_, &context_);
 }
