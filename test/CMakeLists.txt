@@ -54,7 +54,7 @@ target_compile_definitions(test_fm_spec_node PRIVATE GRAB_TAMP_CONFIG_DIR="${GRA
 add_dependencies(test_fm_spec_node fm_spec_node)
 
 # The MuJoCo layer, rendering headless through EGL.
-catkin_add_gtest(test_sim sim/test_sim.cpp sim/test_scenes.cpp)
+catkin_add_gtest(test_sim sim/test_sim.cpp sim/test_scenes.cpp sim/test_process_model.cpp)
 target_link_libraries(test_sim grab_tamp_sim grab_tamp_core ${GTEST_MAIN_LIBRARIES})
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_sim PRIVATE

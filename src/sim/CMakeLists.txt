@@ -10,6 +10,7 @@ add_library(grab_tamp_sim
   src/offscreen_renderer.cpp
   src/scene.cpp
   src/sim_world.cpp
+  src/process_model.cpp
 )
 target_include_directories(grab_tamp_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -55,6 +55,7 @@ objects:
   rgba: [0.8, 0.3, 0.2, 1]
 - id: coffee_jar_1
   category: coffee jar
+  contains: [coffee]
   shape: vessel
   region: countertop
   at: [-0.1, 0.3]
@@ -66,6 +67,7 @@ objects:
   rgba: [0.35, 0.2, 0.1, 1]
 - id: pitcher_1
   category: pitcher
+  contains: [water]
   shape: vessel
   region: countertop
   at: [-0.1, 0.55]
@@ -77,6 +79,7 @@ objects:
   rgba: [0.7, 0.85, 0.95, 1]
 - id: soup_pot_1
   category: pot
+  contains: [soup]
   shape: vessel
   region: countertop
   at: [0.1, -0.6]

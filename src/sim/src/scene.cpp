@@ -256,7 +256,7 @@ Variant Variant::load(const std::string& path, const SceneDomain& domain) {
   for (size_t i = 0; i < objects.size(); ++i) {
     const std::string field = core::indexPath("objects", i);
     FieldReader entry(objects[i], field, diagnostics);
-    entry.rejectUnknownKeys({"id", "category", "shape", "region", "on", "at", "yaw", "size", "tip", "rgba"});
+    entry.rejectUnknownKeys({"id", "category", "shape", "region", "on", "at", "yaw", "size", "tip", "contains", "rgba"});
     ObjectSpec object;
     object.id = entry.requiredString("id");
     object.category = entry.requiredString("category");
@@ -271,6 +271,7 @@ Variant Variant::load(const std::string& path, const SceneDomain& domain) {
     }
     object.yaw = entry.optionalNumber("yaw", 0.0);
     object.tip = entry.optionalString("tip", "");
+    object.contains = entry.stringList("contains", false);
     if (!object.region.empty() && !domain.findRegion(object.region))
       diagnostics.add(core::childPath(field, "region"), "region '" + object.region + "' does not exist in " + domain.name);
     const Json& at = entry.array("at", false);

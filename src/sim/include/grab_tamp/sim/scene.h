@@ -38,6 +38,7 @@ struct ObjectSpec {
   double x = 0, y = 0, yaw = 0;         // in the region's frame, metres and radians
   std::map<std::string, double> size;   // shape parameters (metres)
   std::string tip;                      // drivers and screws: phillips, flat
+  std::vector<std::string> contains;    // what a source holds at the start (coffee, water, soup)
   std::vector<double> rgba{0.8, 0.8, 0.8, 1.0};
 };
 

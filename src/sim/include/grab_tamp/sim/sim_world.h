@@ -19,6 +19,7 @@ class SimWorld {
   const Variant& variant() const { return variant_; }
   const mjModel* model() const { return scene_.model.get(); }
   mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
   const std::string& mjcf() const { return scene_.mjcf; }
 
   void step(double seconds);

@@ -1,0 +1,145 @@
+// The process model on scripted physical states: objects are posed by hand
+// (no physics step), and the rules decide what that earns.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grab_tamp/sim/process_model.h"
+
+namespace grab_tamp::test {
+namespace {
+
+using namespace grab_tamp::sim;
+
+const std::string kScenes = GRAB_TAMP_SCENES_DIR;
+
+ProcessSettings settings() { return ProcessSettings::load(kScenes + "/process.yaml"); }
+
+// Poses a free object: position and a rotation of `angle` about `axis`.
+void pose(SimWorld& world, const std::string& object, const mjtNum position[3], const mjtNum axis[3] = nullptr,
+          double angle = 0) {
+  const int body = requireId(world.model(), mjOBJ_BODY, object);
+  mjtNum* qpos = world.data()->qpos + world.model()->jnt_qposadr[world.model()->body_jntadr[body]];
+  mju_copy3(qpos, position);
+  const mjtNum up[3] = {0, 0, 1};
+  mju_axisAngle2Quat(qpos + 3, axis ? axis : up, angle);
+  mj_forward(world.model(), world.data());
+}
+
+mjtNum openingOf(SimWorld& world, const std::string& vessel, int k) {
+  mjtNum rim[3];
+  ObjectFrames::opening(world, *world.variant().findObject(vessel), rim);
+  return rim[k];
+}
+
+class KitchenProcess : public ::testing::Test {
+ protected:
+  SimWorld world{kScenes, "kitchen", "k01_counter_and_d1", 1};
+  ProcessModel process{world, settings()};
+
+  // Holds `source` upside down 5 cm above the cup's rim (the source's rim is at its body's +z).
+  void pourInto(const std::string& source, const std::string& target) {
+    const double height = world.variant().findObject(source)->size.at("height");
+    const mjtNum at[3] = {openingOf(world, target, 0), openingOf(world, target, 1), openingOf(world, target, 2) + 0.05 + height};
+    const mjtNum axis[3] = {1, 0, 0};
+    pose(world, source, at, axis, 3.14159);
+    process.update(world);
+  }
+  // Stands the stirrer upright in the cup, its lower end `above_floor` over the inner floor.
+  void stirIn(const std::string& stirrer, const std::string& cup, double above_floor) {
+    const ObjectSpec& spec = *world.variant().findObject(cup);
+    const double floor = openingOf(world, cup, 2) - spec.size.at("depth");
+    const double half = world.variant().findObject(stirrer)->size.at("length") / 2;
+    const mjtNum at[3] = {openingOf(world, cup, 0), openingOf(world, cup, 1), floor + above_floor + half};
+    const mjtNum axis[3] = {0, 1, 0};
+    pose(world, stirrer, at, axis, 3.14159 / 2);
+    process.update(world);
+  }
+};
+
+TEST_F(KitchenProcess, SourcesStartWithTheirContents) {
+  EXPECT_EQ(process.state("pitcher_1").contents, (std::set<std::string>{"water"}));
+  EXPECT_EQ(process.state("coffee_jar_1").contents, (std::set<std::string>{"coffee"}));
+  EXPECT_TRUE(process.state("cup_a").contents.empty());
+}
+
+TEST_F(KitchenProcess, PouringNeedsTheTiltAndTheOpeningOverTheTarget) {
+  // Upright above the cup: nothing flows.
+  const mjtNum above[3] = {openingOf(world, "cup_a", 0), openingOf(world, "cup_a", 1), openingOf(world, "cup_a", 2) + 0.05};
+  pose(world, "pitcher_1", above);
+  process.update(world);
+  EXPECT_TRUE(process.state("cup_a").contents.empty());
+  // Tilted over, but above the other cup.
+  pourInto("pitcher_1", "mug_b");
+  EXPECT_TRUE(process.state("cup_a").contents.empty());
+  EXPECT_EQ(process.state("mug_b").contents, (std::set<std::string>{"water"}));
+  pourInto("coffee_jar_1", "cup_a");
+  EXPECT_EQ(process.state("cup_a").contents, (std::set<std::string>{"coffee"}));
+}
+
+TEST_F(KitchenProcess, StirringCountsOnlyAtTheBottomAndAPourUndoesIt) {
+  pourInto("coffee_jar_1", "cup_a");
+  stirIn("stirrer_1", "cup_a", 0.03);  // inside, but 3 cm short of the floor
+  EXPECT_FALSE(process.state("cup_a").stirred);
+  stirIn("stirrer_1", "cup_a", 0.005);
+  EXPECT_TRUE(process.state("cup_a").stirred);
+  pourInto("pitcher_1", "cup_a");  // the stirrer still stands in it: no new stroke
+  EXPECT_EQ(process.state("cup_a").contents, (std::set<std::string>{"coffee", "water"}));
+  EXPECT_FALSE(process.state("cup_a").stirred);
+  stirIn("stirrer_1", "cup_a", 0.03);
+  stirIn("stirrer_1", "cup_a", 0.004);  // another stroke to the bottom
+  EXPECT_TRUE(process.state("cup_a").stirred);
+}
+
+class WorkshopProcess : public ::testing::Test {
+ protected:
+  void fastenWith(SimWorld& world, ProcessModel& process, const std::string& screw, const std::string& driver) {
+    const ObjectSpec& workpiece = *world.variant().findObject("workpiece_1");
+    mjtNum hole[3];
+    const mjtNum top[3] = {0, 0, workpiece.size.at("height")};
+    ObjectFrames::point(world, "workpiece_1", top, hole);
+    const double length = world.variant().findObject(screw)->size.at("length");
+    const mjtNum screw_at[3] = {hole[0], hole[1], hole[2] - length + 0.004};  // the head just above the top
+    pose(world, screw, screw_at);
+    // The driver points straight down: a quarter turn about y takes its tip (body (L, 0, r)) to (r, 0, -L).
+    const ObjectSpec& spec = *world.variant().findObject(driver);
+    const mjtNum axis[3] = {0, 1, 0};
+    const mjtNum driver_at[3] = {hole[0] - spec.size.at("handle_radius"), hole[1], screw_at[2] + length + spec.size.at("length")};
+    pose(world, driver, driver_at, axis, 3.14159 / 2);
+    process.update(world);
+  }
+};
+
+TEST_F(WorkshopProcess, AFittingDriverOnAScrewInTheHoleFastensIt) {
+  SimWorld world(kScenes, "workshop", "w03_flat_distractor", 1);
+  ProcessModel process(world, settings());
+  fastenWith(world, process, "screw_phillips_1", "driver_flat_1");
+  EXPECT_FALSE(process.state("screw_phillips_1").fastened);  // a flat tip on a Phillips head
+  fastenWith(world, process, "screw_phillips_1", "driver_phillips_1");
+  EXPECT_TRUE(process.state("screw_phillips_1").fastened);
+  EXPECT_TRUE(process.state("driver_phillips_1").used);
+  EXPECT_FALSE(process.state("driver_flat_1").used);
+}
+
+TEST_F(WorkshopProcess, AScrewTooThinForTheHoleDoesNotHold) {
+  SimWorld world(kScenes, "workshop", "w10_no_screw", 1);
+  ProcessModel process(world, settings());
+  fastenWith(world, process, "screw_thin_1", "driver_phillips_1");
+  EXPECT_FALSE(process.state("screw_thin_1").fastened);
+}
+
+TEST(ProcessSettings, MissingThresholdsAreNamed) {
+  core::Json document = core::loadDocument(kScenes + "/process.yaml");
+  document.erase("stir_floor");
+  document["pour_tilt"] = -1;
+  try {
+    ProcessSettings::fromDocument(document, "process.yaml");
+    FAIL() << "no error";
+  } catch (const core::InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("process.yaml: stir_floor: required threshold is missing"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("process.yaml: pour_tilt: must be > 0"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace grab_tamp::test
