@@ -11,6 +11,7 @@ add_library(grab_tamp_sim
   src/scene.cpp
   src/sim_world.cpp
   src/process_model.cpp
+  src/goal_checker.cpp
 )
 target_include_directories(grab_tamp_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

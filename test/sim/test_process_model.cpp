@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "grab_tamp/sim/goal_checker.h"
 #include "grab_tamp/sim/process_model.h"
 
 namespace grab_tamp::test {
@@ -126,6 +127,76 @@ TEST_F(WorkshopProcess, AScrewTooThinForTheHoleDoesNotHold) {
   ProcessModel process(world, settings());
   fastenWith(world, process, "screw_thin_1", "driver_phillips_1");
   EXPECT_FALSE(process.state("screw_thin_1").fastened);
+}
+
+// Places an object upright on a region's floor (or a table top), offset by (dx, dy).
+void placeAt(SimWorld& world, const std::string& object, const double base[3], double dx, double dy) {
+  const mjtNum at[3] = {base[0] + dx, base[1] + dy, base[2] + 0.003};
+  pose(world, object, at);
+}
+
+const double* siteOf(SimWorld& world, const std::string& region) {
+  return world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, world.domain().findRegion(region)->site);
+}
+
+TEST_F(KitchenProcess, TheGoalCheckerCreditsOnlyWhatWasEarnedAndWhereItIs) {
+  const auto satisfied = [&] {
+    std::vector<bool> flags;
+    for (const auto& result : checkGoals(world, process, 1.0)) flags.push_back(result.satisfied);
+    return flags;
+  };
+  EXPECT_EQ(satisfied(), (std::vector<bool>{false, false, false, false}));
+  pourInto("coffee_jar_1", "cup_a");
+  pourInto("pitcher_1", "cup_a");
+  stirIn("stirrer_1", "cup_a", 0.004);
+  placeAt(world, "cup_a", siteOf(world, "place_1"), 0, 0);
+  stirIn("stirrer_1", "mug_b", 0.05);  // out of cup_a, so it does not travel along
+  EXPECT_EQ(satisfied(), (std::vector<bool>{true, false, false, false}));
+  pourInto("soup_pot_1", "bowl_small");
+  placeAt(world, "bowl_small", siteOf(world, "place_2"), 0, 0);
+  EXPECT_EQ(satisfied()[3], false);  // no utensil in it yet
+  const ObjectSpec& bowl = *world.variant().findObject("bowl_small");
+  const mjtNum spoon_at[3] = {siteOf(world, "place_2")[0], siteOf(world, "place_2")[1],
+                              siteOf(world, "place_2")[2] + 0.01 + bowl.size.at("height") - bowl.size.at("depth") + 0.08};
+  const mjtNum axis[3] = {0, 1, 0};
+  pose(world, "spoon_narrow", spoon_at, axis, 1.2);
+  process.update(world);
+  const auto results = checkGoals(world, process, 1.0);
+  EXPECT_TRUE(results[3].satisfied) << results[3].detail;
+  EXPECT_EQ(results[3].detail, "bowl_small satisfies it");
+}
+
+TEST(GoalChecker, LivingRoomSettingsNearEachSeatAndTheRemoteBetweenThem) {
+  SimWorld world(kScenes, "living_room", "l01_sideboard", 1);
+  ProcessModel process(world, settings());
+  EXPECT_FALSE(checkGoals(world, process, 1.0)[0].satisfied);
+  const auto topOf = [&](const std::string& table) {
+    const double* p = world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, table);
+    return std::vector<double>{p[0], p[1], p[2] + world.variant().findObject(table)->size.at("height")};
+  };
+  const auto left = topOf("left_side_table"), right = topOf("right_side_table"), shared = topOf("coffee_table");
+  placeAt(world, "cup_1", left.data(), -0.1, 0);
+  placeAt(world, "plate_1", left.data(), 0.1, 0);
+  placeAt(world, "cup_2", right.data(), -0.1, 0);
+  placeAt(world, "plate_2", right.data(), 0.1, 0);
+  placeAt(world, "remote_1", shared.data(), 0, 0);
+  for (const auto& result : checkGoals(world, process, 1.0)) EXPECT_TRUE(result.satisfied) << result.goal;
+  placeAt(world, "remote_1", left.data(), 0, 0.1);  // now out of reach of the right seat
+  EXPECT_FALSE(checkGoals(world, process, 1.0)[4].satisfied);
+}
+
+TEST_F(WorkshopProcess, TheFasteningAndTheReturnedDriverAreCredited) {
+  SimWorld world(kScenes, "workshop", "w01_driver_in_cabinet", 1);
+  ProcessModel process(world, settings());
+  process.setHeld("driver_phillips_1", true);
+  fastenWith(world, process, "screw_phillips_1", "driver_phillips_1");
+  auto results = checkGoals(world, process, 1.0);
+  EXPECT_TRUE(results[0].satisfied) << results[0].detail;
+  EXPECT_FALSE(results[1].satisfied);  // the robot still holds the driver
+  placeAt(world, "driver_phillips_1", siteOf(world, "workbench"), 0, -0.4);
+  process.setHeld("driver_phillips_1", false);
+  results = checkGoals(world, process, 1.0);
+  EXPECT_TRUE(results[1].satisfied) << results[1].detail;
 }
 
 TEST(ProcessSettings, MissingThresholdsAreNamed) {

@@ -1,0 +1,110 @@
+#include "grab_tamp/sim/goal_checker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grab_tamp::sim {
+namespace {
+
+using core::Json;
+
+const double* positionOf(const SimWorld& world, const std::string& object) {
+  return world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, object);
+}
+
+bool restsIn(const SimWorld& world, const ObjectSpec& object, const std::string& region_id) {
+  const RegionSpec* region = world.domain().findRegion(region_id);
+  if (!region) return false;
+  const double* site = world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, region->site);
+  const double* p = positionOf(world, object.id);
+  return std::abs(p[0] - site[0]) <= region->area[0] + 0.03 && std::abs(p[1] - site[1]) <= region->area[1] + 0.03 &&
+         p[2] >= site[2] - 0.02 && p[2] <= site[2] + region->height;
+}
+
+double planar(const double* a, const double* b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+// A stick standing in the vessel's opening, narrow enough to pass it.
+std::string fittingUtensil(const SimWorld& world, const ObjectSpec& vessel) {
+  mjtNum rim[3];
+  ObjectFrames::opening(world, vessel, rim);
+  const double opening = 2 * (vessel.size.at("radius") - (vessel.size.count("wall") ? vessel.size.at("wall") : 0.004));
+  for (const auto& stick : world.variant().objects) {
+    if (stick.shape != "stick") continue;
+    mjtNum end[3];
+    ObjectFrames::lowerEnd(world, stick, end);
+    if (planar(end, rim) < opening / 2 && end[2] < rim[2] && stick.size.at("width") < opening) return stick.id;
+  }
+  return "";
+}
+
+class Checker {
+ public:
+  Checker(const SimWorld& world, const ProcessModel& process, double seat_reach)
+      : world_(world), process_(process), seat_reach_(seat_reach) {}
+
+  GoalResult check(const Json& goal, size_t index) const {
+    GoalResult result;
+    result.goal = goal.dump();
+    if (goal.contains("fastened_at")) return fastened(goal, result);
+    const Json holds = goal.value("holds", Json::object());
+    const auto categories = holds.value("category", std::vector<std::string>{});
+    for (const auto& object : world_.variant().objects) {
+      if (std::find(categories.begin(), categories.end(), object.category) == categories.end()) continue;
+      if (process_.state(object.id).held || !placed(goal, object) || !earned(holds, object)) continue;
+      result.satisfied = true;
+      result.detail = object.id + " satisfies it";
+      return result;
+    }
+    if (!goal.contains("at") && !goal.contains("near_seat") && !goal.contains("reachable_from") && !goal.contains("on"))
+      throw core::InputError({world_.variant().source + ": " + core::indexPath("goals", index) + ": unknown goal form " + goal.dump()});
+    result.detail = "no object of " + Json(categories).dump() + " satisfies it";
+    return result;
+  }
+
+ private:
+  bool placed(const Json& goal, const ObjectSpec& object) const {
+    if (goal.contains("at")) return restsIn(world_, object, goal["at"]);
+    if (goal.contains("on")) return restsIn(world_, object, goal["on"]);
+    std::vector<std::string> seats = goal.contains("near_seat") ? std::vector<std::string>{goal["near_seat"]}
+                                                                : goal["reachable_from"].get<std::vector<std::string>>();
+    const double* p = positionOf(world_, object.id);
+    return p[2] > 0.3 && std::all_of(seats.begin(), seats.end(), [&](const std::string& seat) {
+             return planar(p, positionOf(world_, seat)) <= seat_reach_;
+           });
+  }
+
+  bool earned(const Json& holds, const ObjectSpec& object) const {
+    const ObjectState& state = process_.state(object.id);
+    for (const auto& substance : holds.value("contains", std::vector<std::string>{}))
+      if (!state.contents.count(substance)) return false;
+    if (holds.value("stirred", false) && !state.stirred) return false;
+    if (holds.value("used", false) && !state.used) return false;
+    return !holds.value("utensil_that_fits", false) || !fittingUtensil(world_, object).empty();
+  }
+
+  GoalResult fastened(const Json&, GoalResult result) const {
+    for (const auto& [id, state] : process_.states())
+      if (state.fastened) {
+        result.satisfied = true;
+        result.detail = id + " is fastened in the hole";
+        return result;
+      }
+    result.detail = "no screw is fastened in the hole";
+    return result;
+  }
+
+  const SimWorld& world_;
+  const ProcessModel& process_;
+  double seat_reach_;
+};
+
+}  // namespace
+
+std::vector<GoalResult> checkGoals(const SimWorld& world, const ProcessModel& process, double seat_reach) {
+  const Checker checker(world, process, seat_reach);
+  std::vector<GoalResult> results;
+  for (size_t i = 0; i < world.variant().goals.size(); ++i) results.push_back(checker.check(world.variant().goals[i], i));
+  return results;
+}
+
+}  // namespace grab_tamp::sim
