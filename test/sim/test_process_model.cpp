@@ -199,6 +199,33 @@ TEST_F(WorkshopProcess, TheFasteningAndTheReturnedDriverAreCredited) {
   EXPECT_TRUE(results[1].satisfied) << results[1].detail;
 }
 
+TEST(Grasping, ClosedFingersOnAnObjectWeldItToTheHandUntilReleased) {
+  SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", 1);
+  world.setJointTargets({"finger_left", "finger_right"}, {0.04, 0.04});
+  world.step(0.5);
+  // Stand the stirrer upright between the open pads, then close them on it.
+  mjtNum grasp[3];
+  mju_copy3(grasp, world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, "grasp_site"));
+  const mjtNum axis[3] = {0, 1, 0};
+  const mjtNum at[3] = {grasp[0] - 0.03, grasp[1], grasp[2]};
+  pose(world, "stirrer_1", at, axis, 3.14159 / 2);
+  world.setJointTargets({"finger_left", "finger_right"}, {0.0, 0.0});
+  world.step(0.3);
+  ASSERT_EQ(world.objectBetweenFingers(), "stirrer_1");
+  world.attach("stirrer_1");
+  const int body = requireId(world.model(), mjOBJ_BODY, "stirrer_1");
+  world.setJointTargets({"arm_2"}, {-0.4});  // lift the arm: the stirrer goes along
+  const double before = world.data()->xpos[3 * body + 2];
+  world.step(1.0);
+  EXPECT_GT(world.data()->xpos[3 * body + 2], before + 0.05);
+  EXPECT_EQ(world.held(), "stirrer_1");
+  world.detach();
+  world.setJointTargets({"finger_left", "finger_right"}, {0.045, 0.045});
+  world.step(1.0);
+  EXPECT_LT(world.data()->xpos[3 * body + 2], before);  // released, it falls
+  EXPECT_TRUE(world.held().empty());
+}
+
 TEST(ProcessSettings, MissingThresholdsAreNamed) {
   core::Json document = core::loadDocument(kScenes + "/process.yaml");
   document.erase("stir_floor");

@@ -155,14 +155,15 @@ bool movable(const ObjectSpec& object) { return object.shape != "table" && objec
 std::string readDomainFile(const SceneDomain& domain, const std::string& file) { return core::readTextFile(domain.dir + "/" + file); }
 
 // The scene before objects: robot and fixtures, to find the regions' sites.
-std::string mainFile(const SceneDomain& domain, const std::string& objects) {
+std::string mainFile(const SceneDomain& domain, const std::string& objects, const std::string& equality = "") {
   return "<mujoco model=\"" + domain.name + "\">\n"
          "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
          "  <option timestep=\"0.002\" cone=\"elliptic\"/>\n"
          "  <visual><global offwidth=\"" + std::to_string(domain.width) + "\" offheight=\"" + std::to_string(domain.height) +
          "\"/><map znear=\"0.01\"/></visual>\n"
          "  <worldbody>\n    <include file=\"robot.xml\"/>\n    <include file=\"fixtures.xml\"/>\n" + objects +
-         "  </worldbody>\n  <actuator><include file=\"robot_actuators.xml\"/></actuator>\n</mujoco>\n";
+         "  </worldbody>\n  <actuator><include file=\"robot_actuators.xml\"/></actuator>\n" +
+         (equality.empty() ? "" : "  <equality>\n" + equality + "  </equality>\n") + "</mujoco>\n";
 }
 
 }  // namespace
@@ -324,7 +325,7 @@ ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& dom
 
   std::mt19937 rng(seed);
   const auto jitter = [&](double bound) { return bound > 0 ? std::uniform_real_distribution<double>(-bound, bound)(rng) : 0.0; };
-  std::string objects;
+  std::string objects, welds;
   std::map<std::string, std::array<double, 3>> top_of;  // where things stand on each table
   for (const auto& object : variant.objects) {
     const RegionSpec& region = *domain.findRegion(object.region);
@@ -336,15 +337,22 @@ ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& dom
     const std::array<double, 3> at{base[0] + x, base[1] + y, base[2] + 0.002};
     if (object.shape == "table") top_of[object.id] = {at[0], at[1], at[2] + object.size.at("height")};
     objects += "    <body name=\"" + object.id + "\" pos=\"" + vec({at[0], at[1], at[2]}) + "\" euler=\"0 0 " + fmt(yaw) + "\">";
-    if (movable(object)) objects += "<freejoint name=\"" + object.id + "/free\"/>";
+    if (movable(object)) {
+      objects += "<freejoint name=\"" + object.id + "/free\"/>";
+      // A grasp attaches the object to the hand by this weld, off until the fingers close on it.
+      welds += "    <weld name=\"" + graspWeldName(object.id) + "\" body1=\"" + std::string(kHandBody) + "\" body2=\"" + object.id +
+               "\" active=\"false\"/>\n";
+    }
     objects += ShapeWriter(object).geoms() + "</body>\n";
   }
   ComposedScene scene;
-  scene.mjcf = mainFile(domain, objects);
+  scene.mjcf = mainFile(domain, objects, welds);
   files["scene.xml"] = scene.mjcf;
   scene.model = loadModelFromFiles(files, "scene.xml", variant.source);
   return scene;
 }
+
+std::string graspWeldName(const std::string& object) { return "grasp/" + object; }
 
 std::string objectOfGeom(const mjModel* model, int geom) {
   const char* name = mj_id2name(model, mjOBJ_GEOM, geom);

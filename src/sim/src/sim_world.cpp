@@ -1,6 +1,8 @@
 #include "grab_tamp/sim/sim_world.h"
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace grab_tamp::sim {
 namespace {
@@ -72,6 +74,51 @@ void SimWorld::openRegion(const std::string& id) {
   }
   scene_.model->qpos_spring[address] = region->open;  // the articulation's spring now holds it open
   step(kSettleSeconds);
+}
+
+void SimWorld::setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions) {
+  if (joints.size() != positions.size())
+    throw SimError(std::to_string(joints.size()) + " joint names but " + std::to_string(positions.size()) + " positions");
+  for (size_t i = 0; i < joints.size(); ++i) data_->ctrl[requireId(model(), mjOBJ_ACTUATOR, joints[i])] = positions[i];
+}
+
+std::string SimWorld::objectBetweenFingers() const {
+  const int left = requireId(model(), mjOBJ_GEOM, "finger_left_pad"), right = requireId(model(), mjOBJ_GEOM, "finger_right_pad");
+  std::map<std::string, int> touching;  // object -> bit 1: left pad, bit 2: right pad
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& contact = data_->contact[c];
+    for (const auto& [pad, other] : {std::pair{contact.geom1, contact.geom2}, std::pair{contact.geom2, contact.geom1}}) {
+      const int side = pad == left ? 1 : pad == right ? 2 : 0;
+      const std::string object = objectOfGeom(model(), other);
+      if (side && !object.empty()) touching[object] |= side;
+    }
+  }
+  for (const auto& [object, sides] : touching)
+    if (sides == 3) return object;
+  return "";
+}
+
+void SimWorld::attach(const std::string& object) {
+  detach();
+  const int weld = requireId(model(), mjOBJ_EQUALITY, graspWeldName(object));
+  const int hand = requireId(model(), mjOBJ_BODY, kHandBody), body = requireId(model(), mjOBJ_BODY, object);
+  // MuJoCo 2.2 has no mjData.eq_active: the weld's relative pose goes into
+  // eq_data (anchor 0-2, relpos 3-5, relquat 6-9) and the model switches it on.
+  mjtNum* relpose = scene_.model->eq_data + mjNEQDATA * weld;
+  mjtNum offset[3], hand_inverse[4];
+  mju_sub3(offset, data_->xpos + 3 * body, data_->xpos + 3 * hand);
+  mju_negQuat(hand_inverse, data_->xquat + 4 * hand);
+  mju_rotVecQuat(relpose + 3, offset, hand_inverse);
+  mju_mulQuat(relpose + 6, hand_inverse, data_->xquat + 4 * body);
+  mju_zero3(relpose);
+  scene_.model->eq_active[weld] = 1;
+  held_ = object;
+}
+
+void SimWorld::detach() {
+  if (held_.empty()) return;
+  scene_.model->eq_active[requireId(model(), mjOBJ_EQUALITY, graspWeldName(held_))] = 0;
+  held_.clear();
 }
 
 std::vector<CameraImages> SimWorld::renderViews() {

@@ -67,6 +67,10 @@ struct ComposedScene {
 // bounds) and compiles robot + fixtures + objects. Throws SimError.
 ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& domain, const Variant& variant, unsigned seed);
 
+// The robot body that holds grasped objects, and each movable object's weld to it.
+inline const char* const kHandBody = "wrist_yaw";
+std::string graspWeldName(const std::string& object);
+
 // The object a geom belongs to ("cup_1" for geom "cup_1/wall3"), or "".
 std::string objectOfGeom(const mjModel* model, int geom);
 

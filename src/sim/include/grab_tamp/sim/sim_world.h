@@ -29,15 +29,25 @@ class SimWorld {
   void openRegion(const std::string& region);
   std::vector<CameraImages> renderViews();
 
+  // Position targets for named robot joints (each has an actuator of its name).
+  void setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions);
+  double jointPosition(const std::string& joint) const;
+  // The free object touching both finger pads, or "".
+  std::string objectBetweenFingers() const;
+  // Welds the object to the hand where it is now; detach() releases it.
+  void attach(const std::string& object);
+  void detach();
+  const std::string& held() const { return held_; }
+
  private:
   std::vector<int> objectsIn(const RegionSpec& region);
-  double jointPosition(const std::string& joint) const;
 
   SceneDomain domain_;
   Variant variant_;
   ComposedScene scene_;
   DataPtr data_;
   std::unique_ptr<OffscreenRenderer> renderer_;
+  std::string held_;
 };
 
 }  // namespace grab_tamp::sim
