@@ -25,6 +25,8 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>libmujoco-dev</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>

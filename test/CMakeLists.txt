@@ -60,3 +60,8 @@ target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_sim PRIVATE
   GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+
+add_rostest_gtest(test_sim_bridge_node ros/sim_bridge_node.test ros/test_sim_bridge_node.cpp)
+target_link_libraries(test_sim_bridge_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_include_directories(test_sim_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_sim_bridge_node sim_bridge_node ${PROJECT_NAME}_generate_messages_cpp)

@@ -10,12 +10,17 @@ target_link_libraries(grounding_node PRIVATE grab_tamp_conversions)
 add_executable(astar_planner_node planner_node.cpp)
 target_link_libraries(astar_planner_node PRIVATE grab_tamp_conversions)
 
+add_executable(sim_bridge_node sim_bridge_node.cpp)
+target_link_libraries(sim_bridge_node PRIVATE grab_tamp_sim ${catkin_LIBRARIES})
+target_include_directories(sim_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(sim_bridge_node ${PROJECT_NAME}_generate_messages_cpp)
+
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_executable(fm_spec_node fm_spec_node.cpp)
 target_link_libraries(fm_spec_node PRIVATE grab_tamp_conversions grab_tamp_fm ${OpenCV_LIBS})
 target_include_directories(fm_spec_node PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-install(TARGETS grab_tamp_conversions grounding_node astar_planner_node fm_spec_node
+install(TARGETS grab_tamp_conversions grounding_node astar_planner_node fm_spec_node sim_bridge_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,18 @@
+<launch>
+  <!-- The MuJoCo world alone: one variant of a domain, rendered headless. -->
+  <arg name="domain" default="kitchen" doc="kitchen, living_room or workshop"/>
+  <arg name="variant" default="k01_counter_and_d1" doc="a file stem in scenes/DOMAIN/variants/"/>
+  <arg name="seed" default="0" doc="pose jitter"/>
+  <arg name="publish_rate" default="5.0" doc="camera images per second of sim time"/>
+  <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="grab_tamp" type="sim_bridge_node" name="sim_bridge" output="screen" required="true">
+    <param name="scenes_dir" value="$(find grab_tamp)/scenes"/>
+    <param name="process_config" value="$(find grab_tamp)/scenes/process.yaml"/>
+    <param name="domain" value="$(arg domain)"/>
+    <param name="variant" value="$(arg variant)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="publish_rate" value="$(arg publish_rate)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+  </node>
+</launch>

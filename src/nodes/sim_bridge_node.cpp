@@ -1,0 +1,334 @@
+// sim_bridge: the MuJoCo world as a ROS node. Publishes /clock (sim time),
+// /tf (world -> base_link), /joint_states and, per scene camera,
+// /camera/<view>/{rgb,depth}/image_raw and camera_info. Services ~reset,
+// ~inspect_region and ~goal_status (evaluation only); actions ~arm and
+// ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
+// ~variant, ~seed, ~publish_rate (images, Hz of sim time),
+// ~real_time_factor (0: as fast as possible), ~process_config.
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <grab_tamp/FollowJointTrajectoryAction.h>
+#include <grab_tamp/GoalStatus.h>
+#include <grab_tamp/GripperAction.h>
+#include <grab_tamp/InspectRegion.h>
+#include <grab_tamp/Reset.h>
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "grab_tamp/sim/goal_checker.h"
+
+namespace {
+
+using namespace grab_tamp;
+
+constexpr double kControlPeriod = 0.02;  // seconds of sim time per published state
+
+struct Settings {
+  std::string scenes_dir, domain, variant, process_config;
+  int seed = 0;
+  double publish_rate = 5.0, real_time_factor = 1.0, seat_reach = 1.0;
+};
+
+sensor_msgs::Image imageMsg(const sim::CameraImages& images, bool depth, const ros::Time& stamp, const std::string& frame) {
+  sensor_msgs::Image msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.width = images.intrinsics.width;
+  msg.height = images.intrinsics.height;
+  msg.encoding = depth ? "32FC1" : "rgb8";
+  msg.step = msg.width * (depth ? 4 : 3);
+  const auto* bytes = depth ? reinterpret_cast<const uint8_t*>(images.depth.data()) : images.rgb.data();
+  msg.data.assign(bytes, bytes + static_cast<size_t>(msg.step) * msg.height);
+  return msg;
+}
+
+sensor_msgs::CameraInfo cameraInfo(const sim::Intrinsics& k, const ros::Time& stamp, const std::string& frame) {
+  sensor_msgs::CameraInfo info;
+  info.header.stamp = stamp;
+  info.header.frame_id = frame;
+  info.width = k.width;
+  info.height = k.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
+  return info;
+}
+
+class SimBridge {
+ public:
+  SimBridge(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings)
+      : settings_(std::move(settings)),
+        process_settings_(sim::ProcessSettings::load(settings_.process_config)),
+        clock_(nh.advertise<rosgraph_msgs::Clock>("/clock", 10)),
+        joints_(nh.advertise<sensor_msgs::JointState>("/joint_states", 10)),
+        arm_(private_nh, "arm", [this](const auto& goal) { followTrajectory(goal, arm_); }, false),
+        base_(private_nh, "base", [this](const auto& goal) { followTrajectory(goal, base_); }, false),
+        gripper_(private_nh, "gripper", [this](const auto& goal) { grip(goal); }, false) {
+    load(settings_.variant, static_cast<unsigned>(settings_.seed));
+    for (const auto& camera : world_->domain().cameras) {
+      rgb_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/rgb/image_raw", 2));
+      depth_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/depth/image_raw", 2));
+      info_.push_back(nh.advertise<sensor_msgs::CameraInfo>("/camera/" + camera + "/camera_info", 2));
+    }
+    services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
+    services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
+    services_.push_back(private_nh.advertiseService("goal_status", &SimBridge::goalStatus, this));
+    arm_.start();
+    base_.start();
+    gripper_.start();
+  }
+
+  // Steps the world and publishes its state until shutdown.
+  void run() {
+    double next_images = 0.0;
+    while (ros::ok()) {
+      const auto wall_start = std::chrono::steady_clock::now();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        world_->step(kControlPeriod);
+        process_->update(*world_);
+        publishState();
+        if (world_->data()->time >= next_images) {
+          publishImages();
+          next_images = world_->data()->time + 1.0 / settings_.publish_rate;
+        }
+      }
+      if (settings_.real_time_factor > 0)
+        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(kControlPeriod / settings_.real_time_factor));
+    }
+  }
+
+ private:
+  using TrajectoryServer = actionlib::SimpleActionServer<FollowJointTrajectoryAction>;
+  using GripperServer = actionlib::SimpleActionServer<GripperAction>;
+
+  void load(const std::string& variant, unsigned seed) {
+    world_ = std::make_unique<sim::SimWorld>(settings_.scenes_dir, settings_.domain, variant, seed);
+    process_ = std::make_unique<sim::ProcessModel>(*world_, process_settings_);
+    ROS_INFO("sim_bridge: %s/%s, seed %u: %d bodies, %d actuators", settings_.domain.c_str(), variant.c_str(), seed,
+             world_->model()->nbody, world_->model()->nu);
+  }
+
+  ros::Time now() const { return ros::Time(world_->data()->time); }
+
+  void publishState() {
+    rosgraph_msgs::Clock clock;
+    clock.clock = now();
+    clock_.publish(clock);
+    sensor_msgs::JointState state;
+    state.header.stamp = now();
+    const mjModel* model = world_->model();
+    for (int j = 0; j < model->njnt; ++j) {
+      if (model->jnt_type[j] == mjJNT_FREE || mj_name2id(model, mjOBJ_ACTUATOR, mj_id2name(model, mjOBJ_JOINT, j)) < 0) continue;
+      state.name.push_back(mj_id2name(model, mjOBJ_JOINT, j));
+      state.position.push_back(world_->data()->qpos[model->jnt_qposadr[j]]);
+      state.velocity.push_back(world_->data()->qvel[model->jnt_dofadr[j]]);
+    }
+    joints_.publish(state);
+    geometry_msgs::TransformStamped base;
+    base.header.stamp = now();
+    base.header.frame_id = "world";
+    base.child_frame_id = "base_link";
+    base.transform.translation.x = world_->jointPosition("base_x");
+    base.transform.translation.y = world_->jointPosition("base_y");
+    const double yaw = world_->jointPosition("base_yaw");
+    base.transform.rotation.z = std::sin(yaw / 2);
+    base.transform.rotation.w = std::cos(yaw / 2);
+    tf_.sendTransform(base);
+  }
+
+  void publishImages() {
+    const auto views = world_->renderViews();
+    const auto& cameras = world_->domain().cameras;
+    for (size_t i = 0; i < views.size(); ++i) {
+      const std::string frame = cameras[i] + "_optical_frame";
+      rgb_[i].publish(imageMsg(views[i], false, now(), frame));
+      depth_[i].publish(imageMsg(views[i], true, now(), frame));
+      info_[i].publish(cameraInfo(views[i].intrinsics, now(), frame));
+    }
+  }
+
+  bool reset(Reset::Request& request, Reset::Response& response) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      load(request.variant.empty() ? settings_.variant : request.variant, request.seed);
+      for (const auto& region : world_->domain().regions) response.regions.push_back(region.id);
+      response.success = true;
+    } catch (const std::exception& error) {  // core::InputError and sim::SimError: bad variant files
+      response.message = error.what();
+      ROS_WARN("sim_bridge: reset failed: %s", error.what());
+    }
+    return true;
+  }
+
+  bool inspect(InspectRegion::Request& request, InspectRegion::Response& response) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      world_->openRegion(request.region);
+      const auto views = world_->renderViews();
+      for (size_t i = 0; i < views.size(); ++i) {
+        const std::string frame = world_->domain().cameras[i] + "_optical_frame";
+        response.rgb.push_back(imageMsg(views[i], false, now(), frame));
+        response.depth.push_back(imageMsg(views[i], true, now(), frame));
+        response.camera_info.push_back(cameraInfo(views[i].intrinsics, now(), frame));
+      }
+      response.success = true;
+    } catch (const sim::SimError& error) {
+      response.message = error.what();
+    }
+    return true;
+  }
+
+  bool goalStatus(GoalStatus::Request&, GoalStatus::Response& response) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      for (const auto& result : sim::checkGoals(*world_, *process_, settings_.seat_reach)) {
+        response.goals.push_back(result.goal + ": " + result.detail);
+        response.holds.push_back(result.satisfied);
+      }
+      response.success = true;
+    } catch (const core::InputError& error) {
+      response.message = error.what();
+    }
+    return true;
+  }
+
+  // Interpolates between trajectory points in sim time; the robot's
+  // position actuators track the interpolated targets.
+  void followTrajectory(const FollowJointTrajectoryGoalConstPtr& goal, TrajectoryServer& server) {
+    const auto& trajectory = goal->trajectory;
+    FollowJointTrajectoryResult result;
+    double start = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      start = world_->data()->time;
+    }
+    std::vector<double> from;
+    for (const auto& point : trajectory.points) {
+      if (point.positions.size() != trajectory.joint_names.size()) {
+        result.message = "a trajectory point has " + std::to_string(point.positions.size()) + " positions for " +
+                         std::to_string(trajectory.joint_names.size()) + " joints";
+        server.setAborted(result, result.message);
+        return;
+      }
+    }
+    try {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& joint : trajectory.joint_names) from.push_back(world_->jointPosition(joint));
+    } catch (const sim::SimError& error) {
+      result.message = error.what();
+      server.setAborted(result, result.message);
+      return;
+    }
+    double previous_time = 0;
+    for (const auto& point : trajectory.points) {
+      const double duration = std::max(point.time_from_start.toSec() - previous_time, kControlPeriod);
+      while (ros::ok()) {
+        if (server.isPreemptRequested()) {
+          result.message = "preempted";
+          server.setPreempted(result);
+          return;
+        }
+        std::vector<double> target(from.size());
+        double fraction = 1.0;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          fraction = std::min(1.0, (world_->data()->time - start - previous_time) / duration);
+          for (size_t j = 0; j < from.size(); ++j) target[j] = from[j] + fraction * (point.positions[j] - from[j]);
+          world_->setJointTargets(trajectory.joint_names, target);
+        }
+        if (fraction >= 1.0) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      from = point.positions;
+      previous_time = point.time_from_start.toSec();
+    }
+    result.success = true;
+    server.setSucceeded(result);
+  }
+
+  // Opens or closes the fingers; an object between the closed pads is welded to the hand.
+  void grip(const GripperGoalConstPtr& goal) {
+    GripperResult result;
+    double until = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (goal->width > 0.01) world_->detach();
+      world_->setJointTargets({"finger_left", "finger_right"}, {goal->width / 2, goal->width / 2});
+      until = world_->data()->time + 0.5;
+    }
+    while (ros::ok()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (world_->data()->time >= until) {
+          const std::string object = world_->objectBetweenFingers();
+          if (!object.empty() && goal->width <= 0.01) world_->attach(object);
+          for (const auto& [id, state] : process_->states()) process_->setHeld(id, id == world_->held());
+          result.reached = true;
+          result.grasped = !world_->held().empty();
+          result.object_id = world_->held();
+          break;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    gripper_.setSucceeded(result);
+  }
+
+  Settings settings_;
+  sim::ProcessSettings process_settings_;
+  std::mutex mutex_;
+  std::unique_ptr<sim::SimWorld> world_;
+  std::unique_ptr<sim::ProcessModel> process_;
+  ros::Publisher clock_, joints_;
+  std::vector<ros::Publisher> rgb_, depth_, info_;
+  std::vector<ros::ServiceServer> services_;
+  tf2_ros::TransformBroadcaster tf_;
+  TrajectoryServer arm_, base_;
+  GripperServer gripper_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_bridge");
+  ros::NodeHandle nh, private_nh("~");
+  Settings settings;
+  const bool complete = private_nh.getParam("scenes_dir", settings.scenes_dir) && private_nh.getParam("domain", settings.domain) &&
+                        private_nh.getParam("variant", settings.variant) &&
+                        private_nh.getParam("process_config", settings.process_config);
+  if (!complete) {
+    ROS_FATAL("sim_bridge: ~scenes_dir, ~domain, ~variant and ~process_config are required");
+    return 1;
+  }
+  settings.seed = private_nh.param("seed", 0);
+  settings.publish_rate = private_nh.param("publish_rate", 5.0);
+  settings.real_time_factor = private_nh.param("real_time_factor", 1.0);
+  settings.seat_reach = private_nh.param("seat_reach", 1.0);
+  if (settings.publish_rate <= 0 || settings.real_time_factor < 0) {
+    ROS_FATAL("sim_bridge: ~publish_rate must be > 0 and ~real_time_factor >= 0");
+    return 1;
+  }
+  try {
+    SimBridge bridge(nh, private_nh, settings);
+    ros::AsyncSpinner spinner(4);  // services and action goals while the world steps
+    spinner.start();
+    bridge.run();
+  } catch (const std::exception& error) {
+    ROS_FATAL("sim_bridge: cannot start %s/%s: %s", settings.domain.c_str(), settings.variant.c_str(), error.what());
+    return 1;
+  }
+  return 0;
+}

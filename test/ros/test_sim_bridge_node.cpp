@@ -1,0 +1,103 @@
+// rostest: the real sim_bridge node (Kitchen k02) behind a real master.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+
+#include <grab_tamp/FollowJointTrajectoryAction.h>
+#include <grab_tamp/GoalStatus.h>
+#include <grab_tamp/InspectRegion.h>
+#include <grab_tamp/Reset.h>
+
+#include "service_call.h"
+
+namespace {
+
+using namespace grab_tamp;
+
+template <typename Msg>
+typename Msg::ConstPtr waitFor(const std::string& topic) {
+  return ros::topic::waitForMessage<Msg>(topic, ros::Duration(30.0));
+}
+
+double jointPosition(const sensor_msgs::JointState& state, const std::string& joint) {
+  for (size_t i = 0; i < state.name.size(); ++i)
+    if (state.name[i] == joint) return state.position[i];
+  return NAN;
+}
+
+TEST(SimBridge, PublishesSimTimeJointsAndThreeCameraStreams) {
+  const auto first = waitFor<rosgraph_msgs::Clock>("/clock");
+  ASSERT_TRUE(first);
+  const auto state = waitFor<sensor_msgs::JointState>("/joint_states");
+  ASSERT_TRUE(state);
+  EXPECT_EQ(state->name.size(), 14U);
+  for (const std::string view : {"front", "left", "right"}) {
+    const auto rgb = waitFor<sensor_msgs::Image>("/camera/" + view + "/rgb/image_raw");
+    const auto depth = waitFor<sensor_msgs::Image>("/camera/" + view + "/depth/image_raw");
+    const auto info = waitFor<sensor_msgs::CameraInfo>("/camera/" + view + "/camera_info");
+    ASSERT_TRUE(rgb && depth && info) << view;
+    EXPECT_EQ(rgb->encoding, "rgb8");
+    EXPECT_EQ(depth->encoding, "32FC1");
+    EXPECT_EQ(rgb->width, 640U);
+    EXPECT_EQ(info->K[2], 320.0);
+    EXPECT_EQ(info->header.frame_id, view + "_optical_frame");
+  }
+  EXPECT_GT(waitFor<rosgraph_msgs::Clock>("/clock")->clock, first->clock);
+}
+
+TEST(SimBridge, InspectingARegionOpensItAndReturnsFreshViews) {
+  InspectRegion::Request request;
+  request.region = "D2";
+  InspectRegion::Response response = test::callService<InspectRegion>("/sim_bridge/inspect_region", request);
+  ASSERT_TRUE(response.success) << response.message;
+  EXPECT_EQ(response.rgb.size(), 3U);
+  EXPECT_EQ(response.depth.size(), 3U);
+  EXPECT_EQ(response.camera_info.size(), 3U);
+  request.region = "D7";
+  response = test::callService<InspectRegion>("/sim_bridge/inspect_region", request);
+  EXPECT_FALSE(response.success);
+  EXPECT_NE(response.message.find("there is no region 'D7' in kitchen"), std::string::npos) << response.message;
+}
+
+TEST(SimBridge, TheArmFollowsATrajectory) {
+  actionlib::SimpleActionClient<FollowJointTrajectoryAction> arm("/sim_bridge/arm", true);
+  ASSERT_TRUE(arm.waitForServer(ros::Duration(20.0)));
+  FollowJointTrajectoryGoal goal;
+  goal.trajectory.joint_names = {"arm_4"};
+  trajectory_msgs::JointTrajectoryPoint point;
+  point.positions = {0.8};
+  point.time_from_start = ros::Duration(1.0);
+  goal.trajectory.points = {point};
+  ASSERT_TRUE(arm.sendGoalAndWait(goal, ros::Duration(60.0)).state_ == actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_TRUE(arm.getResult()->success);
+  ros::Duration(0.5).sleep();  // sim time: the joint settles on its target
+  EXPECT_NEAR(jointPosition(*waitFor<sensor_msgs::JointState>("/joint_states"), "arm_4"), 0.8, 0.05);
+}
+
+TEST(SimBridge, GoalStatusAndResetAnswerAndBadVariantsAreRefused) {
+  const GoalStatus::Response status = test::callService<GoalStatus>("/sim_bridge/goal_status", {});
+  ASSERT_TRUE(status.success) << status.message;
+  EXPECT_EQ(status.holds, (std::vector<uint8_t>{0, 0, 0, 0}));
+  Reset::Request request;
+  request.variant = "k99_missing";
+  Reset::Response response = test::callService<Reset>("/sim_bridge/reset", request);
+  EXPECT_FALSE(response.success);
+  EXPECT_NE(response.message.find("k99_missing.yaml: cannot open file"), std::string::npos) << response.message;
+  request.variant = "k03_spread_out";
+  request.seed = 5;
+  response = test::callService<Reset>("/sim_bridge/reset", request);
+  ASSERT_TRUE(response.success) << response.message;
+  EXPECT_EQ(response.regions.size(), 8U);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_bridge_node");
+  return RUN_ALL_TESTS();
+}
