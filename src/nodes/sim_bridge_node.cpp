@@ -3,8 +3,9 @@
 // /camera/<view>/{rgb,depth}/image_raw and camera_info. Services ~reset,
 // ~inspect_region and ~goal_status (evaluation only); actions ~arm and
 // ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
-// ~variant, ~seed, ~publish_rate (images, Hz of sim time),
-// ~real_time_factor (0: as fast as possible), ~process_config.
+// ~variant, ~seed, ~image_width/~image_height (0: the domain's),
+// ~publish_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
+// possible), ~process_config.
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
@@ -12,6 +13,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <grab_tamp/FollowJointTrajectoryAction.h>
@@ -35,7 +37,7 @@ constexpr double kControlPeriod = 0.02;  // seconds of sim time per published st
 
 struct Settings {
   std::string scenes_dir, domain, variant, process_config;
-  int seed = 0;
+  int seed = 0, image_width = 0, image_height = 0;  // 0: the domain's image size
   double publish_rate = 5.0, real_time_factor = 1.0, seat_reach = 1.0;
 };
 
@@ -115,13 +117,45 @@ class SimBridge {
   using GripperServer = actionlib::SimpleActionServer<GripperAction>;
 
   void load(const std::string& variant, unsigned seed) {
-    world_ = std::make_unique<sim::SimWorld>(settings_.scenes_dir, settings_.domain, variant, seed);
+    world_ = std::make_unique<sim::SimWorld>(settings_.scenes_dir, settings_.domain, variant, seed, settings_.image_width,
+                                             settings_.image_height);
     process_ = std::make_unique<sim::ProcessModel>(*world_, process_settings_);
+    publishCameraFrames();
     ROS_INFO("sim_bridge: %s/%s, seed %u: %d bodies, %d actuators", settings_.domain.c_str(), variant.c_str(), seed,
              world_->model()->nbody, world_->model()->nu);
   }
 
   ros::Time now() const { return ros::Time(world_->data()->time); }
+
+  // world -> <camera>_optical_frame for the fixed scene cameras (REP-103
+  // optical axes: z forward, x right, y down; a MuJoCo camera looks along
+  // its -z with y up, a half turn about x away).
+  void publishCameraFrames() {
+    std::vector<geometry_msgs::TransformStamped> frames;
+    for (const auto& camera : world_->domain().cameras) frames.push_back(cameraFrame(camera));
+    static_tf_.sendTransform(frames);
+  }
+
+  geometry_msgs::TransformStamped cameraFrame(const std::string& camera) const {
+    const int id = sim::requireId(world_->model(), mjOBJ_CAMERA, camera);
+    mjtNum mujoco_quat[4], optical[4];
+    mju_mat2Quat(mujoco_quat, world_->data()->cam_xmat + 9 * id);
+    const mjtNum half_turn_about_x[4] = {0, 1, 0, 0};
+    mju_mulQuat(optical, mujoco_quat, half_turn_about_x);
+    geometry_msgs::TransformStamped frame;
+    frame.header.stamp = now();
+    frame.header.frame_id = "world";
+    frame.child_frame_id = camera + "_optical_frame";
+    const mjtNum* position = world_->data()->cam_xpos + 3 * id;
+    frame.transform.translation.x = position[0];
+    frame.transform.translation.y = position[1];
+    frame.transform.translation.z = position[2];
+    frame.transform.rotation.w = optical[0];
+    frame.transform.rotation.x = optical[1];
+    frame.transform.rotation.y = optical[2];
+    frame.transform.rotation.z = optical[3];
+    return frame;
+  }
 
   void publishState() {
     rosgraph_msgs::Clock clock;
@@ -146,7 +180,7 @@ class SimBridge {
     const double yaw = world_->jointPosition("base_yaw");
     base.transform.rotation.z = std::sin(yaw / 2);
     base.transform.rotation.w = std::cos(yaw / 2);
-    tf_.sendTransform(base);
+    tf_.sendTransform({base, cameraFrame("head_camera")});
   }
 
   void publishImages() {
@@ -296,6 +330,7 @@ class SimBridge {
   std::vector<ros::Publisher> rgb_, depth_, info_;
   std::vector<ros::ServiceServer> services_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
   TrajectoryServer arm_, base_;
   GripperServer gripper_;
 };
@@ -317,6 +352,8 @@ int main(int argc, char** argv) {
   settings.publish_rate = private_nh.param("publish_rate", 5.0);
   settings.real_time_factor = private_nh.param("real_time_factor", 1.0);
   settings.seat_reach = private_nh.param("seat_reach", 1.0);
+  settings.image_width = private_nh.param("image_width", 0);
+  settings.image_height = private_nh.param("image_height", 0);
   if (settings.publish_rate <= 0 || settings.real_time_factor < 0) {
     ROS_FATAL("sim_bridge: ~publish_rate must be > 0 and ~real_time_factor >= 0");
     return 1;

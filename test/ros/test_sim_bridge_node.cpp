@@ -6,6 +6,8 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <grab_tamp/FollowJointTrajectoryAction.h>
 #include <grab_tamp/GoalStatus.h>
@@ -47,6 +49,20 @@ TEST(SimBridge, PublishesSimTimeJointsAndThreeCameraStreams) {
     EXPECT_EQ(info->header.frame_id, view + "_optical_frame");
   }
   EXPECT_GT(waitFor<rosgraph_msgs::Clock>("/clock")->clock, first->clock);
+}
+
+TEST(SimBridge, CameraFramesAreOnTf) {
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  for (const std::string frame : {"front_optical_frame", "left_optical_frame", "right_optical_frame", "base_link"}) {
+    std::string error;
+    EXPECT_TRUE(buffer.canTransform("world", frame, ros::Time(0), ros::Duration(20.0), &error)) << frame << ": " << error;
+  }
+  // The front camera looks along +x and down: its optical z axis has a positive x and a negative z.
+  const auto front = buffer.lookupTransform("world", "front_optical_frame", ros::Time(0)).transform.rotation;
+  const double zx = 2 * (front.x * front.z + front.w * front.y), zz = 1 - 2 * (front.x * front.x + front.y * front.y);
+  EXPECT_GT(zx, 0.5);
+  EXPECT_LT(zz, -0.3);
 }
 
 TEST(SimBridge, InspectingARegionOpensItAndReturnsFreshViews) {

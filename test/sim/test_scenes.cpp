@@ -36,6 +36,22 @@ struct DomainVariant {
 
 class EveryVariant : public ::testing::TestWithParam<DomainVariant> {};
 
+TEST_P(EveryVariant, DepthAlongEachCameraAxisMatchesARayCast) {
+  SimWorld world(kScenes, GetParam().domain, GetParam().variant, 7);
+  const auto views = world.renderViews();
+  for (size_t i = 0; i < views.size(); ++i) {
+    const int camera = requireId(world.model(), mjOBJ_CAMERA, world.domain().cameras[i]);
+    const mjtNum* rotation = world.data()->cam_xmat + 9 * camera;
+    const mjtNum axis[3] = {-rotation[2], -rotation[5], -rotation[8]};  // a MuJoCo camera looks along its -z
+    int geom = -1;
+    const mjtNum ray = mj_ray(world.model(), world.data(), world.data()->cam_xpos + 3 * camera, axis, nullptr, 1, -1, &geom);
+    const auto& k = views[i].intrinsics;
+    const size_t centre = static_cast<size_t>(k.height / 2) * k.width + k.width / 2;
+    ASSERT_GE(geom, 0) << world.domain().cameras[i];
+    EXPECT_NEAR(views[i].depth[centre], ray, 0.01 + 0.005 * ray) << world.domain().cameras[i];
+  }
+}
+
 TEST_P(EveryVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
   SimWorld world(kScenes, GetParam().domain, GetParam().variant, 7);
   std::set<std::string> hidden_regions;

@@ -8,6 +8,9 @@ namespace {
 
 using core::Json;
 
+constexpr double kStableSpeed = 0.05;  // m/s: slower than this an object rests
+constexpr double kStableSpin = 0.5;    // rad/s
+
 const double* positionOf(const SimWorld& world, const std::string& object) {
   return world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, object);
 }
@@ -17,7 +20,9 @@ bool restsIn(const SimWorld& world, const ObjectSpec& object, const std::string&
   if (!region) return false;
   const double* site = world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, region->site);
   const double* p = positionOf(world, object.id);
-  return std::abs(p[0] - site[0]) <= region->area[0] + 0.03 && std::abs(p[1] - site[1]) <= region->area[1] + 0.03 &&
+  const double* velocity = world.data()->cvel + 6 * requireId(world.model(), mjOBJ_BODY, object.id);  // angular, linear
+  const bool stable = mju_norm3(velocity + 3) < kStableSpeed && mju_norm3(velocity) < kStableSpin;
+  return stable && std::abs(p[0] - site[0]) <= region->area[0] + 0.03 && std::abs(p[1] - site[1]) <= region->area[1] + 0.03 &&
          p[2] >= site[2] - 0.02 && p[2] <= site[2] + region->height;
 }
 

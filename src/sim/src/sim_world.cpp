@@ -12,8 +12,22 @@ constexpr double kOpenSeconds = 0.6;
 
 }  // namespace
 
-SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed)
-    : domain_(SceneDomain::load(scenes_dir, domain)),
+namespace {
+
+SceneDomain domainWithImageSize(const std::string& scenes_dir, const std::string& name, int width, int height) {
+  SceneDomain domain = SceneDomain::load(scenes_dir, name);
+  if (width > 0 && height > 0) {
+    domain.width = width;
+    domain.height = height;
+  }
+  return domain;
+}
+
+}  // namespace
+
+SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed,
+                   int width, int height)
+    : domain_(domainWithImageSize(scenes_dir, domain, width, height)),
       variant_(Variant::load(scenes_dir + "/" + domain + "/variants/" + variant + ".yaml", domain_)),
       scene_(composeScene(scenes_dir, domain_, variant_, seed)),
       data_(mj_makeData(scene_.model.get())) {

@@ -16,6 +16,7 @@ struct GoalResult {
   std::string detail;  // which object satisfied it, or what is missing
 };
 
+// An object rests in a region when it stands within its area and is still.
 // Goal forms:
 //   {at: REGION, holds: {category: [..], contains: [..], stirred: true, utensil_that_fits: true}}
 //   {near_seat: SEAT, holds: {category: [..]}}              within reach (seat_reach) of the seat

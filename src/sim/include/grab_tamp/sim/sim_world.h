@@ -12,8 +12,10 @@ namespace grab_tamp::sim {
 
 class SimWorld {
  public:
-  // Composes and loads the variant, then lets it settle. Throws SimError or core::InputError.
-  SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed);
+  // Composes and loads the variant, then lets it settle. Images are the
+  // domain's size unless `width` and `height` are given. Throws SimError or core::InputError.
+  SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed,
+           int width = 0, int height = 0);
 
   const SceneDomain& domain() const { return domain_; }
   const Variant& variant() const { return variant_; }
