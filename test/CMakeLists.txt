@@ -65,3 +65,15 @@ add_rostest_gtest(test_sim_bridge_node ros/sim_bridge_node.test ros/test_sim_bri
 target_link_libraries(test_sim_bridge_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 target_include_directories(test_sim_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_sim_bridge_node sim_bridge_node ${PROJECT_NAME}_generate_messages_cpp)
+
+# The same rendering tests through the OSMesa fallback: the renderer built
+# with the other GL platform (a library links exactly one).
+find_library(OSMESA_LIBRARY OSMesa)
+if(OSMESA_LIBRARY)
+  set(SIM_SOURCES ${PROJECT_SOURCE_DIR}/src/sim/src)
+  catkin_add_gtest(test_render_osmesa sim/test_sim.cpp
+    ${SIM_SOURCES}/gl_context_osmesa.cpp ${SIM_SOURCES}/mujoco_model.cpp ${SIM_SOURCES}/offscreen_renderer.cpp)
+  target_include_directories(test_render_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/src/sim/include ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(test_render_osmesa grab_tamp_core ${MUJOCO_LIBRARY} ${OSMESA_LIBRARY} ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_render_osmesa PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+endif()

@@ -1,45 +1,11 @@
 #include "grab_tamp/sim/offscreen_renderer.h"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-
 #include <cmath>
 
+#include "gl_context.h"
 #include "grab_tamp/sim/mujoco_model.h"
 
 namespace grab_tamp::sim {
-
-// One EGL context on Mesa's surfaceless platform, current on this thread.
-struct OffscreenRenderer::GlContext {
-  GlContext() {
-    const auto getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (!getPlatformDisplay) throw SimError("EGL: eglGetPlatformDisplayEXT is not available (install libegl-mesa0)");
-    display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    EGLint major = 0, minor = 0;
-    if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
-      throw SimError("EGL: cannot initialize the surfaceless Mesa display (error " + std::to_string(eglGetError()) + ")");
-    const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                 EGL_RED_SIZE,      8,              EGL_GREEN_SIZE,      8,
-                                 EGL_BLUE_SIZE,     8,              EGL_ALPHA_SIZE,      8,
-                                 EGL_DEPTH_SIZE,    24,             EGL_NONE};
-    EGLConfig config;
-    EGLint count = 0;
-    if (!eglChooseConfig(display, attributes, &config, 1, &count) || count < 1)
-      throw SimError("EGL: no RGBA8 + depth24 configuration for OpenGL");
-    eglBindAPI(EGL_OPENGL_API);
-    context = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
-    if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-      throw SimError("EGL: cannot create or bind an OpenGL context (error " + std::to_string(eglGetError()) + ")");
-  }
-  ~GlContext() {
-    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display, context);
-    eglTerminate(display);
-  }
-  EGLDisplay display = EGL_NO_DISPLAY;
-  EGLContext context = EGL_NO_CONTEXT;
-};
 
 Intrinsics intrinsicsFor(const mjModel* model, int camera, int width, int height) {
   constexpr double kPi = 3.14159265358979323846;
@@ -60,7 +26,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
     throw SimError("the model's offscreen buffer is " + std::to_string(model->vis.global.offwidth) + "x" +
                    std::to_string(model->vis.global.offheight) + ", smaller than the " + std::to_string(width) + "x" +
                    std::to_string(height) + " images: set <visual><global offwidth=... offheight=.../></visual>");
-  gl_ = std::make_unique<GlContext>();
+  gl_ = makeGlContext(width, height);
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);

@@ -1,6 +1,6 @@
 #pragma once
-// Headless rendering of a model's cameras with Mesa through EGL surfaceless
-// (no display, no window): RGB, metric depth, and segmentation by geom.
+// Headless rendering of a model's cameras with Mesa (EGL surfaceless, or
+// OSMesa; no display, no window): RGB, metric depth, and segmentation by geom.
 #include <mujoco/mujoco.h>
 
 #include <cstdint>
@@ -40,8 +40,7 @@ class OffscreenRenderer {
 
   const mjModel* model_;
   int width_, height_;
-  struct GlContext;
-  std::unique_ptr<GlContext> gl_;
+  std::unique_ptr<class GlContext> gl_;
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
