@@ -20,7 +20,7 @@ const std::string kScenes = GRAB_TAMP_SCENES_DIR;
 ModelPtr robotScene() {
   const std::string scene = R"(<mujoco model="robot_only">
     <compiler angle="radian" autolimits="true"/>
-    <visual><global offwidth="640" offheight="480"/></visual>
+    <visual><global offwidth="640" offheight="480"/><quality offsamples="0"/></visual>
     <worldbody>
       <light pos="0 0 3" dir="0 0 -1" directional="true"/>
       <geom name="floor" type="plane" size="5 5 0.1"/>
@@ -88,7 +88,7 @@ TEST(MujocoModel, MalformedModelsAndMissingNamesAreErrorsNotExits) {
 // away; a blue box inside a closed "drawer" box beside it.
 const char* kRenderScene = R"(<mujoco>
   <compiler angle="radian" autolimits="true"/>
-  <visual><global offwidth="640" offheight="480"/><map znear="0.01" zfar="50"/></visual>
+  <visual><global offwidth="640" offheight="480"/><quality offsamples="0"/><map znear="0.01" zfar="50"/></visual>
   <worldbody>
     <light pos="0 0 5" dir="0 0 -1" directional="true"/>
     <camera name="eye" pos="0 0 0" xyaxes="0 -1 0 0 0 1" fovy="45"/>
@@ -158,6 +158,19 @@ TEST(RenderingSetup, TooSmallAnOffscreenBufferIsAClearError) {
     FAIL() << "no error";
   } catch (const SimError& error) {
     EXPECT_NE(std::string(error.what()).find("set <visual><global offwidth="), std::string::npos) << error.what();
+  }
+}
+
+TEST(RenderingSetup, AMultisampledBufferIsRefusedBecauseItBlendsSegmentationIds) {
+  const ModelPtr model = loadModelFromFiles(
+      {{"scene.xml", "<mujoco><visual><global offwidth='64' offheight='48'/></visual><worldbody>"
+                     "<camera name='eye'/><geom size='0.1'/></worldbody></mujoco>"}},
+      "scene.xml", "multisampled");
+  try {
+    OffscreenRenderer renderer(model.get(), 64, 48);
+    FAIL() << "no error";
+  } catch (const SimError& error) {
+    EXPECT_NE(std::string(error.what()).find("set <visual><quality offsamples=\"0\"/></visual>"), std::string::npos) << error.what();
   }
 }
 

@@ -26,6 +26,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
     throw SimError("the model's offscreen buffer is " + std::to_string(model->vis.global.offwidth) + "x" +
                    std::to_string(model->vis.global.offheight) + ", smaller than the " + std::to_string(width) + "x" +
                    std::to_string(height) + " images: set <visual><global offwidth=... offheight=.../></visual>");
+  if (model->vis.quality.offsamples != 0)
+    throw SimError("the model's offscreen buffer is multisampled (" + std::to_string(model->vis.quality.offsamples) +
+                   " samples), which blends segmentation ids at edges: set <visual><quality offsamples=\"0\"/></visual>");
   gl_ = makeGlContext(width, height);
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);

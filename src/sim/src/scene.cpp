@@ -160,7 +160,7 @@ std::string mainFile(const SceneDomain& domain, const std::string& objects, cons
          "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
          "  <option timestep=\"0.002\" cone=\"elliptic\"/>\n"
          "  <visual><global offwidth=\"" + std::to_string(domain.width) + "\" offheight=\"" + std::to_string(domain.height) +
-         "\"/><map znear=\"0.01\"/></visual>\n"
+         "\"/><quality offsamples=\"0\"/><map znear=\"0.01\"/></visual>\n"
          "  <worldbody>\n    <include file=\"robot.xml\"/>\n    <include file=\"fixtures.xml\"/>\n" + objects +
          "  </worldbody>\n  <actuator><include file=\"robot_actuators.xml\"/></actuator>\n" +
          (equality.empty() ? "" : "  <equality>\n" + equality + "  </equality>\n") + "</mujoco>\n";

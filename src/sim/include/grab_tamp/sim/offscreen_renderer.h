@@ -26,8 +26,10 @@ struct CameraImages {
 
 class OffscreenRenderer {
  public:
-  // Throws SimError when no GL context can be made or the model's offscreen
-  // buffer (<visual><global offwidth offheight>) is smaller than the images.
+  // Throws SimError when no GL context can be made, the model's offscreen
+  // buffer (<visual><global offwidth offheight>) is smaller than the images,
+  // or it is multisampled (<quality offsamples="0"/>), which would blend the
+  // segmentation's id colours at every edge.
   OffscreenRenderer(const mjModel* model, int width, int height);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
