@@ -58,7 +58,7 @@ TEST(FmSpecNode, BadRequestsGetAClearMessageAndTheNodeKeepsServing) {
   request.domain = "garden";
   ProposeSpec::Response response = call(request);
   EXPECT_FALSE(response.success);
-  EXPECT_EQ(response.failure_kind, "invalid_reply");
+  EXPECT_EQ(response.failure_kind, "bad_request");
   EXPECT_NE(response.message.find("no authored spec for domain 'garden'"), std::string::npos) << response.message;
 
   request.domain = "workshop";

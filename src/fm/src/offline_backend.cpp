@@ -18,7 +18,7 @@ class OfflineBackend : public FmBackend {
     SpecProposal proposal;
     const std::string path = settings_.resolve(settings_.specs_dir) + "/" + request.domain + ".yaml";
     if (request.domain.empty() || !std::ifstream(path)) {
-      proposal.failure = FailureKind::InvalidReply;
+      proposal.failure = FailureKind::BadRequest;
       proposal.message = "offline backend: no authored spec for domain '" + request.domain + "' (" + path + ")";
       return proposal;
     }

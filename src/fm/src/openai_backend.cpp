@@ -194,6 +194,7 @@ std::unique_ptr<FmBackend> makeOpenAiBackend(const FmSettings& settings, const c
 const char* toString(FailureKind kind) {
   switch (kind) {
     case FailureKind::None: return "none";
+    case FailureKind::BadRequest: return "bad_request";
     case FailureKind::InvalidReply: return "invalid_reply";
     case FailureKind::BudgetExhausted: return "budget_exhausted";
     case FailureKind::Transport: return "transport";

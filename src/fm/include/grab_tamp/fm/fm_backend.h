@@ -47,7 +47,7 @@ struct Usage {
   unsigned generated_tokens = 0;
 };
 
-enum class FailureKind { None, InvalidReply, BudgetExhausted, Transport };
+enum class FailureKind { None, BadRequest, InvalidReply, BudgetExhausted, Transport };
 const char* toString(FailureKind kind);
 
 struct SpecProposal {
