@@ -22,8 +22,7 @@ bool restsIn(const SimWorld& world, const ObjectSpec& object, const std::string&
   const double* p = positionOf(world, object.id);
   const double* velocity = world.data()->cvel + 6 * requireId(world.model(), mjOBJ_BODY, object.id);  // angular, linear
   const bool stable = mju_norm3(velocity + 3) < kStableSpeed && mju_norm3(velocity) < kStableSpin;
-  return stable && std::abs(p[0] - site[0]) <= region->area[0] + 0.03 && std::abs(p[1] - site[1]) <= region->area[1] + 0.03 &&
-         p[2] >= site[2] - 0.02 && p[2] <= site[2] + region->height;
+  return stable && withinRegion(*region, site, p, 0.03);
 }
 
 double planar(const double* a, const double* b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }

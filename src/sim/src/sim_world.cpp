@@ -10,10 +10,6 @@ namespace {
 constexpr double kSettleSeconds = 0.5;
 constexpr double kOpenSeconds = 0.6;
 
-}  // namespace
-
-namespace {
-
 SceneDomain domainWithImageSize(const std::string& scenes_dir, const std::string& name, int width, int height) {
   SceneDomain domain = SceneDomain::load(scenes_dir, name);
   if (width > 0 && height > 0) {
@@ -56,9 +52,7 @@ std::vector<int> SimWorld::objectsIn(const RegionSpec& region) {
   std::vector<int> bodies;
   for (const auto& object : variant_.objects) {
     const int body = requireId(model(), mjOBJ_BODY, object.id);
-    const double* p = data_->xpos + 3 * body;
-    const bool inside = std::abs(p[0] - site[0]) <= region.area[0] + 0.05 && std::abs(p[1] - site[1]) <= region.area[1] + 0.05 &&
-                        p[2] >= site[2] - 0.02 && p[2] <= site[2] + region.height;
+    const bool inside = withinRegion(region, site, data_->xpos + 3 * body, 0.05);
     if (inside && model()->body_jntnum[body] == 1 && model()->jnt_type[model()->body_jntadr[body]] == mjJNT_FREE)
       bodies.push_back(body);
   }

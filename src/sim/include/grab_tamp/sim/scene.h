@@ -21,6 +21,10 @@ struct RegionSpec {
   double height = 0.25;     // how far above its floor something still counts as in it
 };
 
+// Whether a point is in a region whose floor site is at `site`: within its
+// area (plus `margin`) and between just below the floor and its height above.
+bool withinRegion(const RegionSpec& region, const double site[3], const double point[3], double margin);
+
 struct SceneDomain {
   std::string name, dir, fixtures;
   int width = 640, height = 480;
