@@ -14,6 +14,7 @@ add_library(grab_tamp_core
   src/role_instances.cpp
   src/selection.cpp
   src/task_spec.cpp
+  src/text.cpp
   src/verification.cpp
 )
 target_include_directories(grab_tamp_core PUBLIC

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "grab_tamp/core/text.h"
+
 namespace grab_tamp::core {
 
 const char* reasonKindName(ReasonKind kind) {
@@ -32,12 +34,6 @@ std::vector<std::string> FailureReason::unresolvedRoles() const {
 }
 
 namespace {
-
-std::string joined(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : separator) + item;
-  return text;
-}
 
 bool unsolvable(const GroundingProblem& problem, const std::vector<int>& subset) {
   return groundRoles(problem, SearchMode::First, 1, &subset).count == 0;

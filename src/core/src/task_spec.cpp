@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include "grab_tamp/core/text.h"
+
 namespace grab_tamp::core {
 
 const char* constraintKindName(ConstraintKind kind) {
@@ -33,12 +35,6 @@ std::string instanceId(const std::string& role, int index, int cardinality) {
 }
 
 namespace {
-
-std::string joined(const std::vector<std::string>& items) {
-  std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : ", ") + item;
-  return text;
-}
 
 class SpecParser {
  public:

@@ -8,25 +8,17 @@
 #include <thread>
 
 #include "backends.h"
+#include "grab_tamp/core/text.h"
 #include "grab_tamp/fm/http_client.h"
 
 namespace grab_tamp::fm {
 namespace {
 
 using core::Json;
+using core::joined;
 
 std::string render(std::string text, const std::map<std::string, std::string>& values) {
-  for (const auto& [key, value] : values) {
-    const std::string placeholder = "{{" + key + "}}";
-    for (size_t at = text.find(placeholder); at != std::string::npos; at = text.find(placeholder, at + value.size()))
-      text.replace(at, placeholder.size(), value);
-  }
-  return text;
-}
-
-std::string joined(const std::vector<std::string>& items, const std::string& separator) {
-  std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : separator) + item;
+  for (const auto& [key, value] : values) text = core::replaceAll(text, "{{" + key + "}}", value);
   return text;
 }
 

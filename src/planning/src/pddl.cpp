@@ -514,6 +514,15 @@ std::vector<TypedName> allObjects(const Domain& domain, const Problem& problem) 
   return objects;
 }
 
+Literal substitute(const Literal& literal, const std::map<std::string, std::string>& binding) {
+  Literal ground = literal;
+  for (auto& arg : ground.args) {
+    const auto value = binding.find(arg);
+    if (value != binding.end()) arg = value->second;
+  }
+  return ground;
+}
+
 std::string toString(const Literal& literal) {
   std::string text = "(" + literal.predicate;
   for (const auto& arg : literal.args) text += " " + arg;

@@ -50,15 +50,6 @@ class PlanSimulator {
   }
 
  private:
-  static Literal substitute(const Literal& literal, const std::map<std::string, std::string>& binding) {
-    Literal ground = literal;
-    for (auto& arg : ground.args) {
-      const auto value = binding.find(arg);
-      if (value != binding.end()) arg = value->second;
-    }
-    return ground;
-  }
-
   const Domain& domain_;
   std::map<std::string, std::string> types_;
   std::set<std::string> state_;

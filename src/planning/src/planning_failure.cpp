@@ -4,10 +4,13 @@
 #include <map>
 #include <set>
 
+#include "grab_tamp/core/text.h"
 #include "grab_tamp/planning/grounder.h"
 
 namespace grab_tamp::planning {
 namespace {
+
+using core::joined;
 
 constexpr int kMaxDepth = 3;                 // how far a chain of missing facts is followed
 constexpr size_t kMaxAchieversShown = 2;
@@ -15,21 +18,6 @@ constexpr size_t kCompletionBudget = 50000;  // bindings tried per achiever
 constexpr uint64_t kSingleGoalExpansions = 100000;
 
 using Binding = std::map<std::string, std::string>;
-
-std::string joined(const std::vector<std::string>& items, const std::string& separator = ", ") {
-  std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : separator) + item;
-  return text;
-}
-
-Literal substitute(const Literal& literal, const Binding& binding) {
-  Literal ground = literal;
-  for (auto& arg : ground.args) {
-    const auto value = binding.find(arg);
-    if (value != binding.end()) arg = value->second;
-  }
-  return ground;
-}
 
 // An action that could add a given atom, completed with the binding that
 // leaves the fewest preconditions unreachable.

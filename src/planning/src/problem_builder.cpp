@@ -5,6 +5,7 @@
 #include <set>
 
 #include "grab_tamp/core/role_instances.h"
+#include "grab_tamp/core/text.h"
 
 namespace grab_tamp::planning {
 namespace {
@@ -54,11 +55,6 @@ std::string lowerCase(std::string text) {
 bool isPddlName(const std::string& name) {
   if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
   return std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
-}
-
-std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
-  return text;
 }
 
 // Checks the binding's names against the domain it is for.
@@ -193,7 +189,7 @@ std::map<std::string, std::string> addGroundedObjects(const core::ObservedGraph&
       writer.fact(atom(binding.location_predicate, {name, region}));
     const auto facts = binding.label_facts.find(object->label);
     if (facts == binding.label_facts.end()) continue;
-    for (const auto& fact : facts->second) writer.fact(replaceAll(fact, "?object", name));
+    for (const auto& fact : facts->second) writer.fact(core::replaceAll(fact, "?object", name));
   }
   return object_of;
 }

@@ -78,6 +78,9 @@ Problem loadProblem(const std::string& path, const Domain& domain);
 // Every object of a problem, the domain's constants first, with its type.
 std::vector<TypedName> allObjects(const Domain& domain, const Problem& problem);
 
+// The literal with each variable that `binding` maps replaced by its object.
+Literal substitute(const Literal& literal, const std::map<std::string, std::string>& binding);
+
 // "(pred a b)" and "(not (pred a b))".
 std::string toString(const Literal& literal);
 
