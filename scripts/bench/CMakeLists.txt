@@ -11,6 +11,12 @@ if(benchmark_FOUND)
   add_executable(bench_sim bench_sim.cpp)
   target_link_libraries(bench_sim PRIVATE grab_tamp_sim benchmark::benchmark)
   target_compile_definitions(bench_sim PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-else()
+endif()
+# Perception accuracy and speed: a plain program printing Markdown tables.
+add_executable(bench_perception bench_perception.cpp)
+target_link_libraries(bench_perception PRIVATE grab_tamp_perception grab_tamp_sim)
+target_compile_definitions(bench_perception PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                           GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: benchmarks are not built (scripts/setup-debian.sh installs it)")
 endif()

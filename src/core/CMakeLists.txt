@@ -11,6 +11,7 @@ add_library(grab_tamp_core
   src/input_error.cpp
   src/observed_graph.cpp
   src/predicates.cpp
+  src/region_volume.cpp
   src/role_instances.cpp
   src/selection.cpp
   src/task_spec.cpp

@@ -134,7 +134,7 @@ TEST_F(Rendering, IntrinsicsFollowTheFieldOfView) {
   const Intrinsics intrinsics = renderer.render(data.get(), "eye").intrinsics;
   EXPECT_NEAR(intrinsics.fy, 240.0 / std::tan(22.5 * 3.14159265358979323846 / 180.0), 1e-9);
   EXPECT_DOUBLE_EQ(intrinsics.fx, intrinsics.fy);
-  EXPECT_DOUBLE_EQ(intrinsics.cx, 320.0);
+  EXPECT_DOUBLE_EQ(intrinsics.cx, 319.5);
   // The box's left edge (y = +0.4 at depth 1.9) projects to u = cx - fx * 0.4 / 1.9.
   const CameraImages images = renderer.render(data.get(), "eye");
   const int target = requireId(model.get(), mjOBJ_GEOM, "target");

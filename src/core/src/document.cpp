@@ -209,4 +209,32 @@ void FieldReader::rejectUnknownKeys(const std::vector<std::string>& known) const
   }
 }
 
+void readSection(const FieldReader& parent, const std::string& key, const std::vector<std::string>& known,
+                 const std::function<void(const FieldReader&)>& read) {
+  static const Json kEmpty = Json::object();
+  const std::string path = childPath(parent.path(), key);
+  if (!parent.has(key)) parent.diagnostics().add(path, "required section is missing");
+  FieldReader section(parent.has(key) ? parent.node().at(key) : kEmpty, path, parent.diagnostics());
+  if (!section.isObject()) {
+    parent.diagnostics().add(path, "must be a map");
+    return;
+  }
+  section.rejectUnknownKeys(known);
+  read(section);
+}
+
+double numberInRange(const FieldReader& reader, const std::string& key, double low, double high) {
+  const auto value = reader.optionalNumber(key);
+  if (!value) {
+    if (!reader.has(key)) reader.diagnostics().add(childPath(reader.path(), key), "required field is missing");
+    return low;
+  }
+  if (*value < low || *value > high) {
+    std::ostringstream range;
+    range << "must be in [" << low << ", " << high << "] (got " << *value << ")";
+    reader.diagnostics().add(childPath(reader.path(), key), range.str());
+  }
+  return *value;
+}
+
 }  // namespace grab_tamp::core

@@ -3,24 +3,6 @@
 namespace grab_tamp::core {
 namespace {
 
-double requiredNumber(const FieldReader& reader, const std::string& key) {
-  auto value = reader.optionalNumber(key);
-  if (!value && !reader.has(key)) reader.diagnostics().add(childPath(reader.path(), key), "required field is missing");
-  return value.value_or(0.0);
-}
-
-template <typename Read>
-void readSection(const FieldReader& root, const std::string& key, const std::vector<std::string>& fields, Read read) {
-  if (!root.has(key)) {
-    root.diagnostics().add(key, "required section is missing");
-    return;
-  }
-  FieldReader section(root.node().at(key), key, root.diagnostics());
-  if (!section.isObject()) return;
-  section.rejectUnknownKeys(fields);
-  read(section);
-}
-
 std::vector<std::pair<std::string, std::string>> namedGrounding(const ExpandedTask& task, const ObservedGraph& graph,
                                                                  const std::vector<int>& objects) {
   std::vector<std::pair<std::string, std::string>> named;
@@ -49,20 +31,18 @@ GroundingSettings GroundingSettings::fromDocument(const Json& document, const st
   root.rejectUnknownKeys({"semantic", "selection", "search", "failure_reason"});
   GroundingSettings settings;
   readSection(root, "semantic", {"min_detection_score"}, [&](const FieldReader& section) {
-    settings.verification.min_detection_score = requiredNumber(section, "min_detection_score");
+    settings.verification.min_detection_score = numberInRange(section, "min_detection_score", 0, 1);
   });
   readSection(root, "selection", {"confidence_weight", "margin_weight"}, [&](const FieldReader& section) {
-    settings.selection.confidence = requiredNumber(section, "confidence_weight");
-    settings.selection.margin = requiredNumber(section, "margin_weight");
+    settings.selection.confidence = numberInRange(section, "confidence_weight", 0, 1e6);
+    settings.selection.margin = numberInRange(section, "margin_weight", 0, 1e6);
   });
   readSection(root, "search", {"max_enumerated"}, [&](const FieldReader& section) {
-    const double limit = requiredNumber(section, "max_enumerated");
-    if (limit < 1) diagnostics.add("search.max_enumerated", "must be >= 1");
+    const double limit = numberInRange(section, "max_enumerated", 1, 1e15);
     settings.max_enumerated = static_cast<uint64_t>(limit);
   });
   readSection(root, "failure_reason", {"conflict_search_budget"}, [&](const FieldReader& section) {
-    const double budget = requiredNumber(section, "conflict_search_budget");
-    if (budget < 0) diagnostics.add("failure_reason.conflict_search_budget", "must be >= 0");
+    const double budget = numberInRange(section, "conflict_search_budget", 0, 1e15);
     settings.conflict_search_budget = static_cast<size_t>(budget);
   });
   diagnostics.throwIfAny();

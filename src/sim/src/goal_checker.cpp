@@ -22,7 +22,7 @@ bool restsIn(const SimWorld& world, const ObjectSpec& object, const std::string&
   const double* p = positionOf(world, object.id);
   const double* velocity = world.data()->cvel + 6 * requireId(world.model(), mjOBJ_BODY, object.id);  // angular, linear
   const bool stable = mju_norm3(velocity + 3) < kStableSpeed && mju_norm3(velocity) < kStableSpin;
-  return stable && withinRegion(*region, site, p, 0.03);
+  return stable && region->volumeAt(site).contains({p[0], p[1], p[2]}, 0.03);
 }
 
 double planar(const double* a, const double* b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }

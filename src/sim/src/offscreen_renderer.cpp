@@ -15,8 +15,10 @@ Intrinsics intrinsicsFor(const mjModel* model, int camera, int width, int height
   intrinsics.height = height;
   intrinsics.fy = 0.5 * height / std::tan(0.5 * fovy);
   intrinsics.fx = intrinsics.fy;
-  intrinsics.cx = 0.5 * width;
-  intrinsics.cy = 0.5 * height;
+  // ROS convention: the centre of the top-left pixel is (0, 0), so the
+  // optical axis, through the middle of the image, is half a pixel less.
+  intrinsics.cx = 0.5 * width - 0.5;
+  intrinsics.cy = 0.5 * height - 0.5;
   return intrinsics;
 }
 

@@ -168,9 +168,8 @@ std::string mainFile(const SceneDomain& domain, const std::string& objects, cons
 
 }  // namespace
 
-bool withinRegion(const RegionSpec& region, const double site[3], const double point[3], double margin) {
-  return std::abs(point[0] - site[0]) <= region.area[0] + margin && std::abs(point[1] - site[1]) <= region.area[1] + margin &&
-         point[2] >= site[2] - 0.02 && point[2] <= site[2] + region.height;
+core::RegionVolume RegionSpec::volumeAt(const double site[3]) const {
+  return {id, {site[0], site[1], site[2]}, area[0], area[1], height};
 }
 
 const RegionSpec* SceneDomain::findRegion(const std::string& id) const {

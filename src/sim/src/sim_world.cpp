@@ -26,7 +26,13 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
     : domain_(domainWithImageSize(scenes_dir, domain, width, height)),
       variant_(Variant::load(scenes_dir + "/" + domain + "/variants/" + variant + ".yaml", domain_)),
       scene_(composeScene(scenes_dir, domain_, variant_, seed)),
-      data_(mj_makeData(scene_.model.get())) {
+      data_(mj_makeData(scene_.model.get())),
+      object_of_geom_(model()->ngeom, -1) {
+  for (int geom = 0; geom < model()->ngeom; ++geom) {
+    const std::string object = objectOfGeom(model(), geom);
+    for (size_t i = 0; i < variant_.objects.size() && !object.empty(); ++i)
+      if (variant_.objects[i].id == object) object_of_geom_[geom] = static_cast<int>(i);
+  }
   mj_forward(model(), data());
   step(kSettleSeconds);
 }
@@ -52,7 +58,8 @@ std::vector<int> SimWorld::objectsIn(const RegionSpec& region) {
   std::vector<int> bodies;
   for (const auto& object : variant_.objects) {
     const int body = requireId(model(), mjOBJ_BODY, object.id);
-    const bool inside = withinRegion(region, site, data_->xpos + 3 * body, 0.05);
+    const double* p = data_->xpos + 3 * body;
+    const bool inside = region.volumeAt(site).contains({p[0], p[1], p[2]}, 0.05);
     if (inside && model()->body_jntnum[body] == 1 && model()->jnt_type[model()->body_jntadr[body]] == mjJNT_FREE)
       bodies.push_back(body);
   }
@@ -134,6 +141,32 @@ std::vector<CameraImages> SimWorld::renderViews() {
   std::vector<CameraImages> views;
   for (const auto& camera : domain_.cameras) views.push_back(renderer_->render(data(), camera));
   return views;
+}
+
+Pose SimWorld::opticalFrame(const std::string& camera) const {
+  const int id = requireId(model(), mjOBJ_CAMERA, camera);
+  Pose pose;
+  mjtNum mujoco_quat[4];
+  mju_mat2Quat(mujoco_quat, data_->cam_xmat + 9 * id);
+  // A MuJoCo camera looks along its -z with y up: a half turn about x away.
+  const mjtNum half_turn_about_x[4] = {0, 1, 0, 0};
+  mju_mulQuat(pose.quaternion, mujoco_quat, half_turn_about_x);
+  mju_copy3(pose.position, data_->cam_xpos + 3 * id);
+  return pose;
+}
+
+std::vector<int> SimWorld::instanceImage(const CameraImages& images) const {
+  std::vector<int> instances(images.geom.size(), -1);
+  for (size_t i = 0; i < images.geom.size(); ++i)
+    if (images.geom[i] >= 0) instances[i] = object_of_geom_[images.geom[i]];
+  return instances;
+}
+
+void addDepthNoise(CameraImages& images, double stddev, std::mt19937& rng) {
+  if (stddev <= 0) return;
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(stddev));
+  for (float& depth : images.depth)
+    if (depth > 0.0f) depth += noise(rng);
 }
 
 }  // namespace grab_tamp::sim

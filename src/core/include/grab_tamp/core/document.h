@@ -4,6 +4,7 @@
 // record problems in Diagnostics with the JSON path of the field.
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,5 +58,14 @@ class FieldReader {
 };
 
 std::string typeName(const Json& value);
+
+// Reads the required map under `key` of `parent` with `read`. A missing
+// section, one that is not a map, and unknown keys are recorded; `read` is
+// called on the section (an empty map when it is missing) in every case
+// but the last, so its own missing fields are reported too.
+void readSection(const FieldReader& parent, const std::string& key, const std::vector<std::string>& known,
+                 const std::function<void(const FieldReader&)>& read);
+// A required number within [low, high]; missing and out-of-range values are recorded.
+double numberInRange(const FieldReader& reader, const std::string& key, double low, double high);
 
 }  // namespace grab_tamp::core

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "grab_tamp/core/document.h"
+#include "grab_tamp/core/region_volume.h"
 #include "grab_tamp/sim/mujoco_model.h"
 
 namespace grab_tamp::sim {
@@ -19,11 +20,10 @@ struct RegionSpec {
   double open = 0.0;    // joint position when open
   double area[2] = {0, 0};  // half extents (x, y) of where objects may stand
   double height = 0.25;     // how far above its floor something still counts as in it
-};
 
-// Whether a point is in a region whose floor site is at `site`: within its
-// area (plus `margin`) and between just below the floor and its height above.
-bool withinRegion(const RegionSpec& region, const double site[3], const double point[3], double margin);
+  // Its volume when the floor site is at `site` (world frame).
+  core::RegionVolume volumeAt(const double site[3]) const;
+};
 
 struct SceneDomain {
   std::string name, dir, fixtures;

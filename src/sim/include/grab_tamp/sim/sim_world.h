@@ -1,6 +1,7 @@
 #pragma once
 // One trial's MuJoCo world: a composed variant, its physics state, the
 // regions' articulations and the scene cameras.
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -9,6 +10,14 @@
 #include "grab_tamp/sim/scene.h"
 
 namespace grab_tamp::sim {
+
+struct Pose {
+  double position[3] = {0, 0, 0};
+  double quaternion[4] = {1, 0, 0, 0};  // w, x, y, z
+};
+
+// Gaussian noise of `stddev` metres on every pixel that measured depth.
+void addDepthNoise(CameraImages& images, double stddev, std::mt19937& rng);
 
 class SimWorld {
  public:
@@ -30,6 +39,10 @@ class SimWorld {
   // it; afterwards the scene settles. Throws SimError for an unknown region.
   void openRegion(const std::string& region);
   std::vector<CameraImages> renderViews();
+  // A camera's REP-103 optical frame in the world (z forward, x right, y down).
+  Pose opticalFrame(const std::string& camera) const;
+  // Per pixel of a render, the index of its object in variant().objects, or -1.
+  std::vector<int> instanceImage(const CameraImages& images) const;
 
   // Position targets for named robot joints (each has an actuator of its name).
   void setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions);
@@ -50,6 +63,7 @@ class SimWorld {
   DataPtr data_;
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::string held_;
+  std::vector<int> object_of_geom_;  // index into variant_.objects, -1 for fixtures and the robot
 };
 
 }  // namespace grab_tamp::sim

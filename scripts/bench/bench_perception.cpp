@@ -1,0 +1,181 @@
+// Perception against the simulator's ground truth (build Release;
+// scripts/bench/run-benchmarks.sh). For every variant: open every region,
+// render the three views with depth noise, run the configured detector and
+// the geometry, and compare each object's evidence with the variant file's
+// true sizes. Ground truth is read here only, never by perception.
+// Prints Markdown tables: size errors (median, 95th percentile), detector
+// precision and recall, and the time to process one three-view observation.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grab_tamp/perception/observation.h"
+#include "grab_tamp/sim/scene.h"
+#include "grab_tamp/sim/sim_world.h"
+
+namespace {
+
+using namespace grab_tamp;
+
+struct Options {
+  double depth_noise = 0.001;
+  unsigned seed = 1;
+};
+
+perception::SensorFrame sensorFrame(const sim::SimWorld& world, const std::string& camera,
+                                    const sim::CameraImages& images) {
+  perception::SensorFrame frame;
+  frame.view = camera;
+  const auto& k = images.intrinsics;
+  frame.camera = {k.width, k.height, k.fx, k.fy, k.cx, k.cy};
+  const sim::Pose pose = world.opticalFrame(camera);
+  frame.world_from_camera = Eigen::Translation3d(pose.position[0], pose.position[1], pose.position[2]) *
+                            Eigen::Quaterniond(pose.quaternion[0], pose.quaternion[1], pose.quaternion[2], pose.quaternion[3]);
+  frame.rgb = cv::Mat(k.height, k.width, CV_8UC3, const_cast<uint8_t*>(images.rgb.data())).clone();
+  frame.depth = cv::Mat(k.height, k.width, CV_32FC1, const_cast<float*>(images.depth.data())).clone();
+  frame.instances = cv::Mat(k.height, k.width, CV_32SC1, world.instanceImage(images).data()).clone();
+  for (const auto& object : world.variant().objects) {
+    const auto tip = object.size.find("tip_size");
+    frame.instance_info.push_back({object.category, object.tip, tip == object.size.end() ? 0.0 : tip->second});
+  }
+  return frame;
+}
+
+// True sizes of an object, by shape; absent where the shape has no such quantity.
+struct Truth {
+  std::optional<double> length, width, height, opening, inner_depth;
+};
+
+Truth truthOf(const sim::ObjectSpec& o) {
+  auto s = [&](const char* key) { return o.size.at(key); };
+  Truth t;
+  if (o.shape == "vessel") {
+    const double wall = o.size.count("wall") ? s("wall") : 0.004;
+    t = {2 * s("radius"), 2 * s("radius"), s("height"), 2 * (s("radius") - wall), s("depth")};
+  } else if (o.shape == "stick") {
+    t = {s("length"), s("width"), s("thickness"), {}, {}};
+  } else if (o.shape == "block" || o.shape == "table" || o.shape == "workpiece") {
+    t = {std::max(s("length"), s("width")), std::min(s("length"), s("width")), s("height"), {}, {}};
+  } else if (o.shape == "driver") {
+    t = {s("length"), 2 * s("handle_radius"), 2 * s("handle_radius"), {}, {}};
+  } else if (o.shape == "screw") {
+    t = {2 * s("head_radius"), 2 * s("head_radius"), s("length"), {}, {}};
+  } else if (o.shape == "seat") {
+    t = {s("length"), s("width"), s("height") + 0.5, {}, {}};  // the backrest rises 0.5 above the cushion
+  } else if (o.shape == "disc") {
+    t = {2 * s("radius"), 2 * s("radius"), s("thickness"), {}, {}};
+  }
+  return t;
+}
+
+double quantileOf(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? NAN : values[std::min(values.size() - 1, static_cast<size_t>(q * (values.size() - 1) + 0.5))];
+}
+
+struct Errors {
+  std::vector<double> signed_errors, absolute;
+  void add(const std::optional<double>& truth, const core::MaybeQuantity& measured) {
+    if (!truth || !measured) return;
+    signed_errors.push_back(measured->value - *truth);
+    absolute.push_back(std::abs(measured->value - *truth));
+  }
+};
+
+double planarDistance(const double* a, const std::array<double, 3>& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--depth-noise") options.depth_noise = std::stod(argv[i + 1]);
+    else if (flag == "--seed") options.seed = static_cast<unsigned>(std::stoul(argv[i + 1]));
+    else {
+      std::fprintf(stderr, "usage: bench_perception [--depth-noise METRES] [--seed N]\n");
+      return 2;
+    }
+  }
+  const auto settings = perception::PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  std::map<std::string, Errors> errors;
+  std::vector<double> observe_ms;
+  size_t visible = 0, matched_truth = 0, reported = 0, correct = 0;
+  std::mt19937 noise(options.seed);
+  for (const std::string domain : {"kitchen", "living_room", "workshop"}) {
+    for (const auto& path : sim::variantPaths(GRAB_TAMP_SCENES_DIR, domain)) {
+      const std::string variant = path.substr(path.rfind('/') + 1, path.rfind('.') - path.rfind('/') - 1);
+      sim::SimWorld world(GRAB_TAMP_SCENES_DIR, domain, variant, options.seed);
+      for (const auto& region : world.domain().regions) world.openRegion(region.id);
+      std::vector<perception::SensorFrame> frames;
+      std::vector<std::string> vocabulary;
+      for (const auto& object : world.variant().objects)
+        if (std::find(vocabulary.begin(), vocabulary.end(), object.category) == vocabulary.end())
+          vocabulary.push_back(object.category);
+      std::vector<bool> seen(world.variant().objects.size(), false);
+      auto views = world.renderViews();
+      for (size_t v = 0; v < views.size(); ++v) {
+        sim::addDepthNoise(views[v], options.depth_noise, noise);
+        frames.push_back(sensorFrame(world, world.domain().cameras[v], views[v]));
+        std::map<int, int> pixels;
+        for (int id : world.instanceImage(views[v])) if (id >= 0) ++pixels[id];
+        for (const auto& [id, count] : pixels) if (count >= settings.min_mask_pixels) seen[id] = true;
+      }
+      perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, options.seed));
+      const auto start = std::chrono::steady_clock::now();
+      const auto evidence = pipeline.observe(frames, vocabulary);
+      observe_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      visible += std::count(seen.begin(), seen.end(), true);
+      reported += evidence.size();
+      std::vector<bool> used(world.variant().objects.size(), false);
+      for (const auto& e : evidence) {
+        int best = -1;
+        double best_distance = settings.association.max_distance;
+        for (size_t i = 0; i < world.variant().objects.size(); ++i) {
+          const auto& object = world.variant().objects[i];
+          const double* p = world.data()->xpos + 3 * mj_name2id(world.model(), mjOBJ_BODY, object.id.c_str());
+          const double d = planarDistance(p, e.position);
+          if (!used[i] && d < best_distance && settings.association.compatible(object.category, e.label)) {
+            best = static_cast<int>(i);
+            best_distance = d;
+          }
+        }
+        if (best < 0) continue;
+        used[best] = true;
+        ++correct;
+        const Truth t = truthOf(world.variant().objects[best]);
+        const std::string& shape = world.variant().objects[best].shape;
+        errors["length (" + shape + ")"].add(t.length, e.extents.length);
+        errors["width (" + shape + ")"].add(t.width, e.extents.width);
+        errors["height (" + shape + ")"].add(t.height, e.extents.height);
+        errors["dimensions (all)"].add(t.length, e.extents.length);
+        errors["dimensions (all)"].add(t.width, e.extents.width);
+        errors["dimensions (all)"].add(t.height, e.extents.height);
+        errors["opening"].add(t.opening, e.cavity.opening);
+        errors["inner depth"].add(t.inner_depth, e.cavity.inner_depth);
+      }
+      const auto found = std::count(used.begin(), used.end(), true);
+      matched_truth += found;
+      std::fprintf(stderr, "%s/%s: %zu objects reported, %ld of %ld visible found, %.1f ms\n", domain.c_str(),
+                   variant.c_str(), evidence.size(), found, std::count(seen.begin(), seen.end(), true), observe_ms.back());
+    }
+  }
+  std::printf("\nPerception vs ground truth: %zu variants, depth noise %.1f mm, detector '%s', seed %u\n\n",
+              observe_ms.size(), 1000 * options.depth_noise, settings.detector.c_str(), options.seed);
+  std::printf("| quantity | n | median error (mm) | p95 error (mm) | median bias (mm) |\n|---|---|---|---|---|\n");
+  for (const auto& [name, e] : errors)
+    if (!e.absolute.empty())
+      std::printf("| %s | %zu | %.1f | %.1f | %+.1f |\n", name.c_str(), e.absolute.size(), 1000 * quantileOf(e.absolute, 0.5),
+                  1000 * quantileOf(e.absolute, 0.95), 1000 * quantileOf(e.signed_errors, 0.5));
+  std::printf("\n| detector | value |\n|---|---|\n| precision | %.3f (%zu of %zu reported) |\n| recall | %.3f (%zu of %zu visible) |\n",
+              reported ? static_cast<double>(correct) / reported : 0.0, correct, reported,
+              visible ? static_cast<double>(matched_truth) / visible : 0.0, matched_truth, visible);
+  std::printf("\n| one observation (3 views) | median ms | p95 ms |\n|---|---|---|\n| detect + geometry | %.1f | %.1f |\n",
+              quantileOf(observe_ms, 0.5), quantileOf(observe_ms, 0.95));
+  return 0;
+}

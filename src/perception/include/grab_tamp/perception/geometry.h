@@ -1,0 +1,54 @@
+#pragma once
+// Object-level geometry from segmented depth (Section IV-C of the paper):
+// masked depth pixels become a world-frame point cloud, which is filtered and
+// measured. Every quantity carries a standard deviation from the sensor
+// model (depth noise, pixel footprint, voxel size) and from how completely
+// the object was seen, so the predicates can tell unknown from violated.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <opencv2/core.hpp>
+
+#include "grab_tamp/core/evidence.h"
+#include "grab_tamp/perception/perception_settings.h"
+#include "grab_tamp/perception/sensor_frame.h"
+
+namespace grab_tamp::perception {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+// The pixels of `box` (within the image) where `mask` (CV_8UC1 of the box's
+// size; empty for the whole box) is non-zero and depth is valid, back-
+// projected and transformed into the world frame, row by row.
+Cloud::Ptr maskedCloud(const SensorFrame& frame, const cv::Rect& box, const cv::Mat& mask, double max_range);
+
+// Voxel grid (coarser until at most settings.max_points remain), then
+// statistical outlier removal.
+Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings);
+
+struct ObjectGeometry {
+  std::array<double, 3> position{0, 0, 0};  // centre of the oriented box
+  double yaw = 0;                           // of the box's long side, in [0, pi)
+  core::Extents extents;
+  core::Cavity cavity;
+  core::SupportTop support;                 // without free_area: that needs the other objects
+  core::MaybeQuantity grasp_width;
+  size_t points = 0;
+};
+
+// Measures a filtered world-frame cloud seen from `views` cameras whose
+// coarsest pixel footprint at the object was `pixel_size` metres. The
+// height of the surface it stands on, when known and just below its lowest
+// points, is its bottom: the lowest points of a side wall are often hidden.
+// Returns nullopt when fewer than settings.min_points remain.
+std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
+                                              std::optional<double> standing_on, const GeometrySettings& settings);
+
+// The cloud without the points of the surface at `surface_height` (what a
+// mask spills onto around the object's foot).
+Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearance);
+
+// The footprint of one pixel at the cloud's mean range from the camera.
+double pixelFootprint(const SensorFrame& frame, const Cloud& cloud);
+
+}  // namespace grab_tamp::perception

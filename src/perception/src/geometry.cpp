@@ -1,0 +1,246 @@
+#include "grab_tamp/perception/geometry.h"
+
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace grab_tamp::perception {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kLeafGrowth = 1.5f;
+constexpr size_t kMinCavityPoints = 5;
+constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
+constexpr double kUnseenFloorStddev = 0.3;  // relative, of a depth whose floor no camera saw
+constexpr double kMaxHiddenFoot = 0.03;  // lowest points this far above the surface are still standing on it
+
+using core::Quantity;
+
+struct Circle {
+  double x = 0, y = 0, radius = 0;
+};
+
+std::vector<cv::Point2f> planar(const Cloud& cloud) {
+  std::vector<cv::Point2f> points;
+  points.reserve(cloud.size());
+  for (const auto& p : cloud) points.emplace_back(p.x, p.y);
+  return points;
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  const size_t k = std::min(values.size() - 1, static_cast<size_t>(q * (values.size() - 1) + 0.5));
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[k];
+}
+
+// Algebraic (Kasa) least-squares circle; it is exact on partial arcs too.
+std::optional<Circle> fitCircle(const std::vector<cv::Point2f>& points) {
+  if (points.size() < 5) return std::nullopt;
+  Eigen::MatrixXd a(points.size(), 3);
+  Eigen::VectorXd b(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    a(i, 0) = points[i].x;
+    a(i, 1) = points[i].y;
+    a(i, 2) = 1.0;
+    b(i) = points[i].x * points[i].x + points[i].y * points[i].y;
+  }
+  const Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
+  const double x = c(0) / 2, y = c(1) / 2, r2 = c(2) + x * x + y * y;
+  if (!(r2 > 0)) return std::nullopt;
+  return Circle{x, y, std::sqrt(r2)};
+}
+
+struct Uncertainty {
+  double edge;  // of one measured boundary
+
+  // An extent spans two boundaries.
+  Quantity extent(double value) const { return {value, std::sqrt(2.0) * edge}; }
+};
+
+// The range of `values` between the quantiles q and 1 - q: extremes of a
+// noisy cloud overstate its size by a few standard deviations.
+std::pair<double, double> robustRange(std::vector<double> values, double q) {
+  return {quantile(values, q), quantile(values, 1.0 - q)};
+}
+
+void measureBox(const Cloud& cloud, std::optional<double> standing_on, const GeometrySettings& s, const Uncertainty& u,
+                ObjectGeometry& g) {
+  const cv::RotatedRect box = cv::minAreaRect(planar(cloud));
+  const double angle = box.angle * kPi / 180.0, c = std::cos(angle), sn = std::sin(angle);
+  std::vector<double> along, across, heights;
+  for (const auto& p : cloud) {
+    along.push_back(c * p.x + sn * p.y);
+    across.push_back(-sn * p.x + c * p.y);
+    heights.push_back(p.z);
+  }
+  const auto [a_low, a_high] = robustRange(along, s.extent_quantile);
+  const auto [b_low, b_high] = robustRange(across, s.extent_quantile);
+  const auto [z_low, z_high] = robustRange(heights, s.extent_quantile);
+  const double a = a_high - a_low, b = b_high - b_low;
+  const double centre_a = 0.5 * (a_low + a_high), centre_b = 0.5 * (b_low + b_high);
+  double yaw = angle + (a >= b ? 0.0 : kPi / 2);
+  yaw = std::fmod(std::fmod(yaw, kPi) + kPi, kPi);
+  const bool on_surface = standing_on && std::abs(*standing_on - z_low) < kMaxHiddenFoot;
+  const double bottom = on_surface ? *standing_on : z_low;
+  g.position = {c * centre_a - sn * centre_b, sn * centre_a + c * centre_b, 0.5 * (bottom + z_high)};
+  g.yaw = yaw;
+  g.extents.length = u.extent(std::max(a, b));
+  g.extents.width = u.extent(std::min(a, b));
+  g.extents.height = Quantity{z_high - bottom, std::sqrt(2.0) * u.edge};
+  g.grasp_width = g.extents.width;
+}
+
+// An open cavity: a ring of points at the top (the rim) and, inside the
+// ring's middle radius, points clearly lower: the inner walls seen through
+// the opening and, if some camera looks in steeply enough, the floor. The
+// top of a solid object fills its ring's middle at the top instead.
+void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertainty& u, ObjectGeometry& g) {
+  const double top = g.position[2] + 0.5 * g.extents.height->value;
+  std::vector<cv::Point2f> rim;
+  for (const auto& p : cloud)
+    if (p.z > top - s.rim_band) rim.emplace_back(p.x, p.y);
+  const auto circle = fitCircle(rim);
+  if (!circle || circle->radius > 0.75 * g.extents.length->value) return;
+  auto radius_of = [&](const pcl::PointXYZ& p) { return std::hypot(p.x - circle->x, p.y - circle->y); };
+  std::vector<double> radial;
+  for (const auto& p : rim) radial.push_back(std::hypot(p.x - circle->x, p.y - circle->y));
+  const double inner_radius = quantile(radial, s.opening_percentile);
+  const double middle = 0.5 * (inner_radius + quantile(radial, 1.0 - s.opening_percentile));
+  if (inner_radius <= 0) return;
+  size_t top_inside = 0;
+  std::vector<double> below_inside;
+  for (const auto& p : cloud) {
+    if (radius_of(p) >= middle) continue;
+    if (p.z > top - s.rim_band && radius_of(p) < 0.8 * inner_radius) ++top_inside;
+    if (p.z < top - s.rim_band) below_inside.push_back(p.z);
+  }
+  if (below_inside.size() < kMinCavityPoints || top_inside > below_inside.size()) return;
+  const double lowest = quantile(below_inside, kLowestQuantile);
+  const double depth = top - lowest;
+  if (depth < s.min_cavity_drop) return;
+  const auto floor_points = std::count_if(cloud.begin(), cloud.end(), [&](const pcl::PointXYZ& p) {
+    return radius_of(p) < 0.5 * inner_radius && p.z < lowest + s.rim_band;
+  });
+  g.cavity.opening = Quantity{2 * inner_radius, std::sqrt(2.0) * u.edge};
+  // A floor no camera saw leaves only a lower bound on the depth.
+  const double depth_stddev = floor_points >= static_cast<long>(kMinCavityPoints) ? std::sqrt(2.0) * u.edge : kUnseenFloorStddev * depth;
+  g.cavity.inner_depth = Quantity{depth, depth_stddev};
+}
+
+// The largest horizontal plane near the top of the object, if it holds a
+// good fraction of the object's points: a table top, a seat, a tray.
+void measureSupport(const Cloud::ConstPtr& cloud, const GeometrySettings& s, const Uncertainty& u, ObjectGeometry& g) {
+  pcl::SACSegmentation<pcl::PointXYZ> ransac;
+  ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  ransac.setMethodType(pcl::SAC_RANSAC);
+  ransac.setAxis(Eigen::Vector3f::UnitZ());
+  ransac.setEpsAngle(5.0 * kPi / 180.0);
+  ransac.setDistanceThreshold(s.support_plane_tolerance);
+  ransac.setMaxIterations(200);
+  ransac.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients plane;
+  ransac.segment(inliers, plane);
+  if (inliers.indices.size() < static_cast<size_t>(s.min_support_fraction * cloud->size()) || inliers.indices.size() < 10)
+    return;
+  std::vector<cv::Point2f> top;
+  double height = 0;
+  for (int i : inliers.indices) {
+    top.emplace_back((*cloud)[i].x, (*cloud)[i].y);
+    height += (*cloud)[i].z;
+  }
+  height /= static_cast<double>(inliers.indices.size());
+  const double object_top = g.position[2] + 0.5 * g.extents.height->value;
+  if (height < object_top - 2 * s.rim_band) return;
+  const cv::RotatedRect box = cv::minAreaRect(top);
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(top, hull);
+  const double length = std::max(box.size.width, box.size.height) + s.support_cell;
+  const double width = std::min(box.size.width, box.size.height) + s.support_cell;
+  g.support.height = Quantity{height, u.edge};
+  g.support.length = u.extent(length);
+  g.support.width = u.extent(width);
+  const Quantity area = *g.support.length * *g.support.width;
+  g.support.area = Quantity{std::max(cv::contourArea(hull), 0.0) + s.support_cell * (length + width), area.stddev};
+}
+
+}  // namespace
+
+Cloud::Ptr maskedCloud(const SensorFrame& frame, const cv::Rect& box, const cv::Mat& mask, double max_range) {
+  auto cloud = std::make_shared<Cloud>();
+  const PinholeCamera& k = frame.camera;
+  const Eigen::Isometry3f pose = frame.world_from_camera.cast<float>();
+  for (int v = box.y; v < box.y + box.height; ++v) {
+    const uint8_t* row = mask.empty() ? nullptr : mask.ptr<uint8_t>(v - box.y);
+    const float* depth = frame.depth.ptr<float>(v);
+    for (int u = box.x; u < box.x + box.width; ++u) {
+      const float d = depth[u];
+      if ((row && !row[u - box.x]) || !(d > 0.0f) || d > max_range) continue;
+      const Eigen::Vector3f p = pose * Eigen::Vector3f((u - k.cx) * d / k.fx, (v - k.cy) * d / k.fy, d);
+      cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    }
+  }
+  return cloud;
+}
+
+Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
+  auto input = std::make_shared<Cloud>(cloud);
+  auto voxels = std::make_shared<Cloud>();
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud(input);
+  // Large objects (tables, seats) get coarser voxels: their sizes need no
+  // millimetres, and outlier removal costs per point.
+  for (float leaf = static_cast<float>(settings.voxel_leaf);; leaf *= kLeafGrowth) {
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.filter(*voxels);
+    if (voxels->size() <= static_cast<size_t>(settings.max_points)) break;
+  }
+  if (settings.outlier_neighbours == 0 || voxels->size() <= static_cast<size_t>(settings.outlier_neighbours)) return voxels;
+  auto inliers = std::make_shared<Cloud>();
+  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> outliers;
+  outliers.setInputCloud(voxels);
+  outliers.setMeanK(settings.outlier_neighbours);
+  outliers.setStddevMulThresh(settings.outlier_stddev);
+  outliers.filter(*inliers);
+  return inliers;
+}
+
+double pixelFootprint(const SensorFrame& frame, const Cloud& cloud) {
+  if (cloud.empty()) return 0;
+  const Eigen::Vector3d eye = frame.world_from_camera.translation();
+  double range = 0;
+  for (const auto& p : cloud) range += (Eigen::Vector3d(p.x, p.y, p.z) - eye).norm();
+  return range / static_cast<double>(cloud.size()) / frame.camera.fx;
+}
+
+Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearance) {
+  auto above = std::make_shared<Cloud>();
+  for (const auto& p : cloud)
+    if (p.z > surface_height + clearance) above->push_back(p);
+  return above;
+}
+
+std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
+                                              std::optional<double> standing_on, const GeometrySettings& settings) {
+  if (cloud.size() < static_cast<size_t>(std::max(settings.min_points, 3))) return std::nullopt;
+  ObjectGeometry g;
+  g.points = cloud.size();
+  const double edge = std::sqrt(settings.depth_noise * settings.depth_noise + pixel_size * pixel_size / 12.0 +
+                                settings.voxel_leaf * settings.voxel_leaf / 12.0) /
+                      std::sqrt(std::max(views, 1));
+  const Uncertainty uncertainty{edge};
+  measureBox(cloud, standing_on, settings, uncertainty, g);
+  measureCavity(cloud, settings, uncertainty, g);
+  measureSupport(std::make_shared<Cloud>(cloud), settings, uncertainty, g);
+  return g;
+}
+
+}  // namespace grab_tamp::perception

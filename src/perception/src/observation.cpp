@@ -1,0 +1,150 @@
+#include "grab_tamp/perception/observation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <pcl/common/common.h>
+
+#include "grab_tamp/perception/association.h"
+#include "grab_tamp/perception/depth_segmentation.h"
+#include "grab_tamp/perception/geometry.h"
+
+namespace grab_tamp::perception {
+namespace {
+
+constexpr double kStandingTolerance = 0.03;  // an object's bottom this close to a top stands on it
+constexpr double kMaxHiddenFoot = 0.03;      // lowest points this far above a surface still stand on it
+
+// One object's detections so far: clouds from each view, merged.
+struct MergedObject {
+  std::string label;
+  double score = 0;
+  std::vector<std::string> views;
+  Cloud::Ptr cloud = std::make_shared<Cloud>();
+  double pixel_size = 0;
+  std::vector<double> surface_heights;  // of what it stands on, one per view that saw around it
+  Detection best;  // the highest-scoring detection, for its recognised tip
+  Track track() const;
+};
+
+Track MergedObject::track() const {
+  pcl::PointXYZ low, high;
+  pcl::getMinMax3D(*cloud, low, high);
+  return Track::around(label, 0.5 * (low.x + high.x), 0.5 * (low.y + high.y), 0.5 * (high.x - low.x),
+                       0.5 * (high.y - low.y));
+}
+
+core::ObjectEvidence evidenceOf(const MergedObject& merged, const ObjectGeometry& geometry) {
+  core::ObjectEvidence evidence;
+  evidence.label = merged.label;
+  evidence.score = merged.score;
+  evidence.views = merged.views;
+  evidence.position = geometry.position;
+  evidence.yaw = geometry.yaw;
+  evidence.extents = geometry.extents;
+  evidence.cavity = geometry.cavity;
+  evidence.support = geometry.support;
+  evidence.grasp_width = geometry.grasp_width;
+  evidence.tip.type = merged.best.tip_type;
+  if (merged.best.tip_size) evidence.tip.size = core::Quantity{*merged.best.tip_size, merged.best.tip_size_stddev.value_or(0)};
+  return evidence;
+}
+
+bool standsOn(const core::ObjectEvidence& item, const core::ObjectEvidence& support) {
+  if (!item.extents.height || !item.extents.length || !support.support.height) return false;
+  const double bottom = item.position[2] - 0.5 * item.extents.height->value;
+  if (std::abs(bottom - support.support.height->value) > kStandingTolerance) return false;
+  const double dx = item.position[0] - support.position[0], dy = item.position[1] - support.position[1];
+  const double c = std::cos(support.yaw), s = std::sin(support.yaw);
+  return std::abs(c * dx + s * dy) <= 0.5 * support.support.length->value &&
+         std::abs(-s * dx + c * dy) <= 0.5 * support.support.width->value;
+}
+
+std::optional<double> median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// The surface around the mask, if the object's lowest points reach down to it.
+std::optional<double> surfaceBelow(const SensorFrame& frame, const Detection& detection, const Cloud& cloud,
+                                   const GeometrySettings& g) {
+  const auto surface = surroundingSurfaceHeight(frame, detection.box, detection.mask, g.max_range);
+  if (!surface || cloud.empty()) return std::nullopt;
+  float lowest = INFINITY;
+  for (const auto& p : cloud) lowest = std::min(lowest, p.z);
+  if (lowest < *surface - g.surface_clearance || lowest > *surface + kMaxHiddenFoot) return std::nullopt;
+  return surface;
+}
+
+}  // namespace
+
+ObservationPipeline::ObservationPipeline(PerceptionSettings settings, std::unique_ptr<Detector> detector)
+    : settings_(std::move(settings)), detector_(std::move(detector)) {}
+
+std::vector<core::ObjectEvidence> ObservationPipeline::observe(const std::vector<SensorFrame>& frames,
+                                                               const std::vector<std::string>& vocabulary) {
+  const GeometrySettings& g = settings_.geometry;
+  std::vector<MergedObject> merged;
+  for (const auto& frame : frames) {
+    std::vector<MergedObject> seen;
+    for (auto& detection : detector_->detect(frame, vocabulary)) {
+      MergedObject object;
+      Cloud::Ptr cloud = maskedCloud(frame, detection.box, detection.mask, g.max_range);
+      if (const auto surface = surfaceBelow(frame, detection, *cloud, g)) {
+        object.surface_heights.push_back(*surface);
+        cloud = abovePlane(*cloud, *surface, g.surface_clearance);
+      }
+      if (cloud->size() < static_cast<size_t>(g.min_points)) continue;
+      object.label = detection.label;
+      object.score = detection.score;
+      object.views = {frame.view};
+      object.cloud = cloud;
+      object.pixel_size = pixelFootprint(frame, *cloud);
+      object.best = std::move(detection);
+      seen.push_back(std::move(object));
+    }
+    std::vector<Track> known, observed;
+    for (const auto& object : merged) known.push_back(object.track());
+    for (const auto& object : seen) observed.push_back(object.track());
+    const std::vector<int> match = associate(known, observed, settings_.association);
+    for (size_t i = 0; i < seen.size(); ++i) {
+      if (match[i] < 0) {
+        merged.push_back(std::move(seen[i]));
+        continue;
+      }
+      MergedObject& into = merged[match[i]];
+      *into.cloud += *seen[i].cloud;
+      into.views.push_back(frame.view);
+      into.pixel_size = std::max(into.pixel_size, seen[i].pixel_size);
+      into.surface_heights.insert(into.surface_heights.end(), seen[i].surface_heights.begin(), seen[i].surface_heights.end());
+      if (seen[i].score > into.score) {
+        into.label = seen[i].label;
+        into.score = seen[i].score;
+        into.best = std::move(seen[i].best);
+      }
+    }
+  }
+  std::vector<core::ObjectEvidence> objects;
+  for (const auto& object : merged) {
+    const Cloud::Ptr cloud = filteredCloud(*object.cloud, g);
+    if (auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
+                                        median(object.surface_heights), g))
+      objects.push_back(evidenceOf(object, *geometry));
+  }
+  computeFreeAreas(objects);
+  return objects;
+}
+
+void computeFreeAreas(std::vector<core::ObjectEvidence>& objects) {
+  for (auto& support : objects) {
+    if (!support.support.area) continue;
+    core::Quantity free = *support.support.area;
+    for (const auto& item : objects)
+      if (&item != &support && standsOn(item, support)) free = free - *item.extents.length * *item.extents.width;
+    free.value = std::max(free.value, 0.0);
+    support.support.free_area = free;
+  }
+}
+
+}  // namespace grab_tamp::perception
