@@ -77,3 +77,29 @@ if(OSMESA_LIBRARY)
   target_link_libraries(test_render_osmesa grab_tamp_core ${MUJOCO_LIBRARY} ${OSMESA_LIBRARY} ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_render_osmesa PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()
+
+# Perception: geometry on synthetic clouds, association, the detectors and the ONNX path.
+# The tiny YOLO-World-shaped models are generated, and rewritten by the shipped script, at build time.
+set(TINY_YOLO_DIR ${CMAKE_CURRENT_BINARY_DIR}/tiny_yolo_world)
+set(MAKE_TINY_YOLO ${CMAKE_CURRENT_SOURCE_DIR}/perception/make_tiny_yolo_world.py)
+set(REWRITE_EINSUM ${PROJECT_SOURCE_DIR}/scripts/yolo_world_for_opencv.py)
+add_custom_command(
+  OUTPUT ${TINY_YOLO_DIR}/tiny_yolo_world.onnx ${TINY_YOLO_DIR}/tiny_yolo_world_opencv.onnx
+         ${TINY_YOLO_DIR}/tiny_yolo_world_computed_opencv.onnx ${TINY_YOLO_DIR}/classes.txt
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${TINY_YOLO_DIR}
+  COMMAND /usr/bin/python3 ${MAKE_TINY_YOLO} ${TINY_YOLO_DIR}/tiny_yolo_world.onnx ${TINY_YOLO_DIR}/classes.txt
+  COMMAND /usr/bin/python3 ${MAKE_TINY_YOLO} --computed-embeddings ${TINY_YOLO_DIR}/tiny_yolo_world_computed.onnx
+          ${TINY_YOLO_DIR}/classes.txt
+  COMMAND /usr/bin/python3 ${REWRITE_EINSUM} ${TINY_YOLO_DIR}/tiny_yolo_world.onnx ${TINY_YOLO_DIR}/tiny_yolo_world_opencv.onnx
+  COMMAND /usr/bin/python3 ${REWRITE_EINSUM} ${TINY_YOLO_DIR}/tiny_yolo_world_computed.onnx
+          ${TINY_YOLO_DIR}/tiny_yolo_world_computed_opencv.onnx
+  DEPENDS ${MAKE_TINY_YOLO} ${REWRITE_EINSUM}
+  COMMENT "Generating the tiny YOLO-World test models")
+add_custom_target(tiny_yolo_world_models DEPENDS ${TINY_YOLO_DIR}/tiny_yolo_world_opencv.onnx)
+
+catkin_add_gtest(test_perception perception/test_geometry.cpp perception/test_yolo_world.cpp)
+target_link_libraries(test_perception grab_tamp_perception ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_perception PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_perception PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+                           GRAB_TAMP_TINY_YOLO_DIR="${TINY_YOLO_DIR}")
+add_dependencies(test_perception tiny_yolo_world_models)

@@ -83,7 +83,9 @@ void measureBox(const Cloud& cloud, std::optional<double> standing_on, const Geo
   }
   const auto [a_low, a_high] = robustRange(along, s.extent_quantile);
   const auto [b_low, b_high] = robustRange(across, s.extent_quantile);
-  const auto [z_low, z_high] = robustRange(heights, s.extent_quantile);
+  // The top is a quantile too; the lowest point stays: thin legs are few points.
+  const double z_low = *std::min_element(heights.begin(), heights.end());
+  const double z_high = quantile(heights, 1.0 - s.extent_quantile);
   const double a = a_high - a_low, b = b_high - b_low;
   const double centre_a = 0.5 * (a_low + a_high), centre_b = 0.5 * (b_low + b_high);
   double yaw = angle + (a >= b ? 0.0 : kPi / 2);

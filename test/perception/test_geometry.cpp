@@ -1,0 +1,195 @@
+#include <gtest/gtest.h>
+
+#include "grab_tamp/perception/association.h"
+#include "grab_tamp/perception/observation.h"
+#include "perception/synthetic_shapes.h"
+
+namespace grab_tamp::perception {
+namespace {
+
+using test::ShapeSampler;
+
+constexpr double kSpacing = 0.003;
+
+PerceptionSettings settings() { return PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml"); }
+
+ObjectGeometry measured(const Cloud& raw, std::optional<double> standing_on = 0.0) {
+  const auto s = settings();
+  const auto cloud = filteredCloud(raw, s.geometry);
+  auto geometry = measureGeometry(*cloud, 3, kSpacing, standing_on, s.geometry);
+  EXPECT_TRUE(geometry.has_value());
+  return geometry.value_or(ObjectGeometry{});
+}
+
+class CupGeometry : public ::testing::TestWithParam<double> {};
+
+TEST_P(CupGeometry, MeasuresTheBoxTheOpeningAndTheInnerDepth) {
+  ShapeSampler sampler(kSpacing, GetParam(), 7);
+  sampler.cup(0.5, -0.2, 0.04, 0.10, 0.09, 0.004, true);
+  const ObjectGeometry g = measured(sampler.cloud());
+  const double tolerance = 0.003 + 3 * GetParam();
+  EXPECT_NEAR(g.extents.length->value, 0.08, tolerance);
+  EXPECT_NEAR(g.extents.width->value, 0.08, tolerance);
+  EXPECT_NEAR(g.extents.height->value, 0.10, tolerance);
+  EXPECT_NEAR(g.position[0], 0.5, 0.003);
+  EXPECT_NEAR(g.position[1], -0.2, 0.003);
+  ASSERT_TRUE(g.cavity.opening && g.cavity.inner_depth);
+  EXPECT_NEAR(g.cavity.opening->value, 0.072, tolerance);
+  EXPECT_NEAR(g.cavity.inner_depth->value, 0.09, tolerance);
+  EXPECT_LT(g.cavity.inner_depth->stddev, 0.005);  // the floor was seen: the depth is known
+  EXPECT_NEAR(g.grasp_width->value, 0.08, tolerance);
+  EXPECT_FALSE(g.support.height) << "a rim is no table top";
+}
+
+INSTANTIATE_TEST_SUITE_P(WithAndWithoutNoise, CupGeometry, ::testing::Values(0.0, 0.001));
+
+TEST(Geometry, AFloorNoCameraSawLeavesTheInnerDepthUncertain) {
+  ShapeSampler sampler(kSpacing, 0.0, 1);
+  sampler.cup(0, 0, 0.04, 0.10, 0.09, 0.004, false);
+  const ObjectGeometry g = measured(sampler.cloud());
+  ASSERT_TRUE(g.cavity.inner_depth);
+  EXPECT_GT(g.cavity.inner_depth->stddev, 0.01);
+}
+
+TEST(Geometry, ATableHasAPlanarSupportTopAndNoCavity) {
+  for (double noise : {0.0, 0.001}) {
+    ShapeSampler sampler(kSpacing, noise, 3);
+    sampler.table(1.0, 0.5, 0.6, 0.4, 0.45);
+    const ObjectGeometry g = measured(sampler.cloud());
+    ASSERT_TRUE(g.support.height) << "noise " << noise;
+    EXPECT_NEAR(g.support.height->value, 0.45, 0.004);
+    EXPECT_NEAR(g.support.length->value, 0.6, 0.015);
+    EXPECT_NEAR(g.support.width->value, 0.4, 0.015);
+    EXPECT_NEAR(g.support.area->value, 0.24, 0.015);
+    EXPECT_NEAR(g.extents.height->value, 0.45, 0.005);
+    EXPECT_FALSE(g.cavity.opening);
+  }
+}
+
+TEST(Geometry, ACapsuleSpoonIsLongAndSlenderWithItsYaw) {
+  for (double noise : {0.0, 0.001}) {
+    ShapeSampler sampler(0.002, noise, 5);
+    sampler.capsule(0.2, 0.1, 0.6, 0.16, 0.01);
+    const ObjectGeometry g = measured(sampler.cloud());
+    EXPECT_NEAR(g.extents.length->value, 0.16, 0.006) << "noise " << noise;
+    EXPECT_NEAR(g.extents.width->value, 0.02, 0.004);
+    EXPECT_GT(g.extents.length->value / g.extents.width->value, 3.0);
+    EXPECT_NEAR(g.yaw, 0.6, 0.05);
+    EXPECT_FALSE(g.cavity.opening);
+  }
+}
+
+TEST(Geometry, StandingOnAKnownSurfaceGivesTheFullHeightWhenTheFootIsHidden) {
+  ShapeSampler sampler(kSpacing, 0.0, 1);
+  sampler.cup(0, 0, 0.04, 0.10, 0.09, 0.004, true);
+  Cloud upper;  // the lowest 2 cm hidden behind something in front
+  for (const auto& p : sampler.cloud())
+    if (p.z > 0.02) upper.push_back(p);
+  EXPECT_NEAR(measured(upper, 0.0).extents.height->value, 0.10, 0.003);
+  EXPECT_NEAR(measured(upper, std::nullopt).extents.height->value, 0.08, 0.005);
+}
+
+TEST(Geometry, TooFewPointsGiveNoGeometry) {
+  Cloud few;
+  for (int i = 0; i < 5; ++i) few.push_back(pcl::PointXYZ(0.01f * i, 0, 0));
+  EXPECT_FALSE(measureGeometry(few, 1, kSpacing, std::nullopt, settings().geometry));
+}
+
+TEST(Geometry, MoreNoiseMeansLargerStandardDeviations) {
+  auto stddev_at = [](double noise) {
+    auto s = settings().geometry;
+    s.depth_noise = noise;
+    ShapeSampler sampler(kSpacing, noise, 9);
+    sampler.cup(0, 0, 0.04, 0.1, 0.09, 0.004, true);
+    return measureGeometry(*filteredCloud(sampler.cloud(), s), 1, kSpacing, 0.0, s)->extents.length->stddev;
+  };
+  EXPECT_LT(stddev_at(0.0005), stddev_at(0.004));
+}
+
+TEST(FreeArea, ObjectsStandingOnATopTakeTheirFootprint) {
+  core::ObjectEvidence table, plate, elsewhere;
+  table.position = {1, 0, 0.225};
+  table.support.height = core::Quantity{0.45, 0.001};
+  table.support.length = core::Quantity{0.6, 0.002};
+  table.support.width = core::Quantity{0.4, 0.002};
+  table.support.area = core::Quantity{0.24, 0.002};
+  plate.position = {1.1, 0.05, 0.46};
+  plate.extents = {core::Quantity{0.2, 0.002}, core::Quantity{0.2, 0.002}, core::Quantity{0.02, 0.002}};
+  elsewhere = plate;
+  elsewhere.position = {3, 0, 0.46};
+  std::vector<core::ObjectEvidence> objects{table, plate, elsewhere};
+  computeFreeAreas(objects);
+  ASSERT_TRUE(objects[0].support.free_area);
+  EXPECT_NEAR(objects[0].support.free_area->value, 0.24 - 0.04, 1e-9);
+  EXPECT_GT(objects[0].support.free_area->stddev, objects[0].support.area->stddev);
+}
+
+TEST(Association, MatchesClosestCompatiblePairsOneToOne) {
+  const auto s = settings().association;
+  const std::vector<Track> known{Track::around("cup", 0, 0, 0.04, 0.04), Track::around("bowl", 0.3, 0, 0.06, 0.06)};
+  const std::vector<Track> seen{Track::around("bowl", 0.31, 0.01, 0.06, 0.06), Track::around("mug", 0.02, 0, 0.04, 0.04),
+                                Track::around("cup", 0.01, 0.0, 0.04, 0.04), Track::around("spoon", 0.0, 0.0, 0.02, 0.02)};
+  const auto match = associate(known, seen, s);
+  EXPECT_EQ(match, (std::vector<int>{1, -1, 0, -1}));  // the mug loses the cup to a closer cup; a spoon is no cup
+}
+
+TEST(Association, OverlappingFootprintsMatchEvenWithDistantCentres) {
+  auto s = settings().association;
+  // One camera saw a table's near half, another its far half.
+  const Track near_half = Track::around("table", 0.0, -0.15, 0.3, 0.15), far_half = Track::around("table", 0.0, 0.1, 0.3, 0.2);
+  EXPECT_EQ(associate({near_half}, {far_half}, s), std::vector<int>{0});
+  s.min_overlap = 0.9;
+  EXPECT_EQ(associate({near_half}, {far_half}, s), std::vector<int>{-1});
+}
+
+core::ObjectEvidence observation(const std::string& label, double x, double y, double z) {
+  core::ObjectEvidence evidence;
+  evidence.label = label;
+  evidence.score = 0.8;
+  evidence.position = {x, y, z};
+  evidence.extents = {core::Quantity{0.08, 0.002}, core::Quantity{0.08, 0.002}, core::Quantity{0.1, 0.002}};
+  return evidence;
+}
+
+TEST(UpdateGraph, KeepsIdsAcrossStepsAssignsRegionsAndMarksTheInspectedOne) {
+  const auto s = settings().association;
+  const std::vector<core::RegionVolume> regions{{"countertop", {1, 0, 0.9}, 0.2, 0.8, 0.25},
+                                                {"D1", {0.7, -0.5, 0.6}, 0.2, 0.18, 0.15}};
+  core::ObservedGraph graph;
+  graph.addRegion({"countertop", "surface", true, {}});
+  graph.addRegion({"D1", "drawer", false, {}});
+  const auto first = updateGraph(graph, {observation("cup", 1.0, -0.6, 0.95), observation("cup", 1.0, 0.2, 0.95)}, regions, "", s);
+  EXPECT_EQ(first, (std::vector<std::string>{"cup_1", "cup_2"}));
+  EXPECT_EQ(graph.findObject("cup_1")->region, "countertop");
+  // Seen again from a little off, plus a spoon in the drawer just opened.
+  const auto second = updateGraph(graph, {observation("spoon", 0.7, -0.5, 0.62), observation("mug", 1.01, -0.59, 0.95)},
+                                  regions, "D1", s);
+  EXPECT_EQ(second, (std::vector<std::string>{"spoon_1", "cup_1"}));
+  EXPECT_EQ(graph.objects().size(), 3u);
+  EXPECT_EQ(graph.findObject("spoon_1")->region, "D1");
+  EXPECT_TRUE(graph.findRegion("D1")->inspected);
+  EXPECT_EQ(graph.findRegion("D1")->contains, std::vector<std::string>{"spoon_1"});
+  EXPECT_EQ(graph.step(), 2);
+}
+
+TEST(PerceptionSettings, BadFilesNameTheFieldAndProblem) {
+  auto document = core::loadDocument(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  document["detector"] = "lidar";
+  document["geometry"]["voxel_leaf"] = -1;
+  document["association"]["compatible_labels"][0] = "cup";
+  document["sim_detector"].erase("recall");
+  document["sim_detector"]["recal"] = 0.9;
+  try {
+    PerceptionSettings::fromDocument(document, "broken.yaml");
+    FAIL() << "accepted a broken file";
+  } catch (const core::InputError& error) {
+    const std::string message = error.what();
+    for (const char* expected : {"broken.yaml", "detector: unknown detector 'lidar'", "geometry.voxel_leaf: must be in",
+                                 "association.compatible_labels[0]: must be a list", "sim_detector.recall: required field",
+                                 "sim_detector.recal: unknown field"})
+      EXPECT_NE(message.find(expected), std::string::npos) << expected << " in\n" << message;
+  }
+}
+
+}  // namespace
+}  // namespace grab_tamp::perception
