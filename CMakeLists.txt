@@ -13,7 +13,7 @@ set(GRAB_TAMP_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config")
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp message_generation std_msgs std_srvs geometry_msgs sensor_msgs visualization_msgs
-  trajectory_msgs actionlib actionlib_msgs tf2_ros rosgraph_msgs)
+  trajectory_msgs actionlib actionlib_msgs tf2_ros tf2_eigen rosgraph_msgs)
 
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
@@ -24,7 +24,7 @@ catkin_package(
   INCLUDE_DIRS src/core/include src/planning/include src/fm/include src/sim/include src/perception/include
   LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs
-                 trajectory_msgs actionlib actionlib_msgs tf2_ros rosgraph_msgs)
+                 trajectory_msgs actionlib actionlib_msgs tf2_ros tf2_eigen rosgraph_msgs)
 
 # One library per folder of src/ (DESIGN.md section 2); nodes stay thin.
 add_subdirectory(src/core)

@@ -25,6 +25,7 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>rosgraph_msgs</depend>
   <depend>libmujoco-dev</depend>
   <depend>eigen</depend>

@@ -7,6 +7,7 @@
   <arg name="image_width" default="0" doc="0: the domain's image size (640x480)"/>
   <arg name="image_height" default="0"/>
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
+  <arg name="depth_noise" default="0.001" doc="depth sensor noise, stddev in metres (seeded)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="grab_tamp" type="sim_bridge_node" name="sim_bridge" output="screen" required="true">
     <param name="scenes_dir" value="$(find grab_tamp)/scenes"/>
@@ -18,5 +19,6 @@
     <param name="image_width" value="$(arg image_width)"/>
     <param name="image_height" value="$(arg image_height)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="depth_noise" value="$(arg depth_noise)"/>
   </node>
 </launch>

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Sums the JUnit XML files under a catkin test_results folder and prints one
-'N passed, N failed' line; exits 1 when a test failed or none ran."""
+'N passed, N failed' line; exits 1 when a test failed, was skipped (a failed
+set-up skips a whole suite) or none ran."""
 import pathlib
 import sys
 import xml.etree.ElementTree as ElementTree
@@ -19,6 +20,7 @@ def main(results_dir: str) -> int:
                 failures.append(f"{path.name}: {name}")
             elif case.find("skipped") is not None:
                 skipped += 1
+                failures.append(f"{path.name}: {name} (skipped)")
             else:
                 passed += 1
     for failure in failures:
@@ -26,7 +28,7 @@ def main(results_dir: str) -> int:
     if not files:
         print(f"no test results under {results_dir}")
     print(f"{passed} passed, {failed} failed" + (f", {skipped} skipped" if skipped else ""))
-    return 0 if files and failed == 0 and passed > 0 else 1
+    return 0 if files and failed == 0 and skipped == 0 and passed > 0 else 1
 
 
 if __name__ == "__main__":

@@ -103,3 +103,8 @@ target_include_directories(test_perception PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_perception PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                            GRAB_TAMP_TINY_YOLO_DIR="${TINY_YOLO_DIR}")
 add_dependencies(test_perception tiny_yolo_world_models)
+
+add_rostest_gtest(test_perception_nodes ros/perception_nodes.test ros/test_perception_nodes.cpp)
+target_link_libraries(test_perception_nodes ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_include_directories(test_perception_nodes PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_perception_nodes sim_bridge_node perception_node observed_graph_node ${PROJECT_NAME}_generate_messages_cpp)

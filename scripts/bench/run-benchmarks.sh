@@ -7,3 +7,5 @@ for bench in bench_grounding bench_planner bench_sim; do
   "$repo/.ws/devel/lib/grab_tamp/$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_display_aggregates_only=true "$@"
 done
+# Perception against ground truth: Markdown tables of errors, precision/recall and time.
+"$repo/.ws/devel/lib/grab_tamp/bench_perception" 2>/dev/null

@@ -20,7 +20,14 @@ add_executable(fm_spec_node fm_spec_node.cpp)
 target_link_libraries(fm_spec_node PRIVATE grab_tamp_conversions grab_tamp_fm ${OpenCV_LIBS})
 target_include_directories(fm_spec_node PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-install(TARGETS grab_tamp_conversions grounding_node astar_planner_node fm_spec_node sim_bridge_node
+add_executable(perception_node perception_node.cpp)
+target_link_libraries(perception_node PRIVATE grab_tamp_conversions grab_tamp_perception)
+
+add_executable(observed_graph_node observed_graph_node.cpp)
+target_link_libraries(observed_graph_node PRIVATE grab_tamp_conversions grab_tamp_perception grab_tamp_sim)
+
+install(TARGETS grab_tamp_conversions grounding_node astar_planner_node fm_spec_node sim_bridge_node perception_node
+                observed_graph_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -196,9 +196,19 @@ grab_tamp::TaskSpec toMsg(const core::TaskSpec& spec) {
   return msg;
 }
 
+std::vector<core::ObjectEvidence> fromMsg(const std::vector<grab_tamp::ObjectEvidence>& msgs) {
+  Json objects = Json::array();
+  for (const auto& object : msgs) objects.push_back(evidenceToJson(object));
+  return core::graphFromJson({{"step", 0}, {"objects", objects}, {"regions", Json::array()}, {"relations", Json::array()}},
+                             "ObjectEvidence messages")
+      .objects();
+}
+
+grab_tamp::ObjectEvidence toMsg(const core::ObjectEvidence& evidence) { return evidenceToMsg(evidence); }
+
 grab_tamp::ObservedGraph toMsg(const core::ObservedGraph& graph) {
   grab_tamp::ObservedGraph msg;
-  msg.header.frame_id = "map";
+  msg.header.frame_id = "world";
   msg.step = static_cast<uint32_t>(graph.step());
   for (const auto& object : graph.objects()) msg.objects.push_back(evidenceToMsg(object));
   for (const auto& region : graph.regions()) {

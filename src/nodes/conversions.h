@@ -6,6 +6,7 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <grab_tamp/GroundingResult.h>
+#include <grab_tamp/ObjectEvidence.h>
 #include <grab_tamp/ObservedGraph.h>
 #include <grab_tamp/Plan.h>
 #include <grab_tamp/RoleAssignment.h>
@@ -42,6 +43,10 @@ std::optional<Config> loadConfigParam(const ros::NodeHandle& private_nh, const s
 
 core::TaskSpec fromMsg(const grab_tamp::TaskSpec& msg, const core::PredicateRegistry& predicates);
 core::ObservedGraph fromMsg(const grab_tamp::ObservedGraph& msg);
+
+// Object evidence in messages, validated like a graph file's objects.
+std::vector<core::ObjectEvidence> fromMsg(const std::vector<grab_tamp::ObjectEvidence>& msgs);
+grab_tamp::ObjectEvidence toMsg(const core::ObjectEvidence& evidence);
 
 grab_tamp::TaskSpec toMsg(const core::TaskSpec& spec);
 grab_tamp::ObservedGraph toMsg(const core::ObservedGraph& graph);

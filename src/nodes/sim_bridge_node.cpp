@@ -1,11 +1,13 @@
 // sim_bridge: the MuJoCo world as a ROS node. Publishes /clock (sim time),
-// /tf (world -> base_link), /joint_states and, per scene camera,
-// /camera/<view>/{rgb,depth}/image_raw and camera_info. Services ~reset,
+// /tf (world -> base_link, region_<id> floor frames), /joint_states and,
+// per scene camera, /camera/<view>/{rgb,depth,segmentation}/image_raw and
+// camera_info, with latched /camera/instance_labels for the segmentation
+// (the sim detector's input). Services ~reset,
 // ~inspect_region and ~goal_status (evaluation only); actions ~arm and
 // ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
 // ~publish_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
-// possible), ~process_config.
+// possible), ~process_config, ~depth_noise (stddev in metres, seeded).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
@@ -20,6 +22,7 @@
 #include <grab_tamp/GoalStatus.h>
 #include <grab_tamp/GripperAction.h>
 #include <grab_tamp/InspectRegion.h>
+#include <grab_tamp/InstanceLabels.h>
 #include <grab_tamp/Reset.h>
 
 #include <cmath>
@@ -38,8 +41,39 @@ constexpr double kControlPeriod = 0.02;  // seconds of sim time per published st
 struct Settings {
   std::string scenes_dir, domain, variant, process_config;
   int seed = 0, image_width = 0, image_height = 0;  // 0: the domain's image size
-  double publish_rate = 5.0, real_time_factor = 1.0, seat_reach = 1.0;
+  double publish_rate = 5.0, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
 };
+
+// Instance index per pixel, -1 for background.
+sensor_msgs::Image segmentationMsg(const std::vector<int>& instances, const sim::Intrinsics& k, const ros::Time& stamp,
+                                   const std::string& frame) {
+  sensor_msgs::Image msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.width = k.width;
+  msg.height = k.height;
+  msg.encoding = "32SC1";
+  msg.step = msg.width * 4;
+  const auto* bytes = reinterpret_cast<const uint8_t*>(instances.data());
+  msg.data.assign(bytes, bytes + static_cast<size_t>(msg.step) * msg.height);
+  return msg;
+}
+
+geometry_msgs::TransformStamped transformMsg(const std::string& child, const double position[3], const double quaternion[4],
+                                             const ros::Time& stamp) {
+  geometry_msgs::TransformStamped frame;
+  frame.header.stamp = stamp;
+  frame.header.frame_id = "world";
+  frame.child_frame_id = child;
+  frame.transform.translation.x = position[0];
+  frame.transform.translation.y = position[1];
+  frame.transform.translation.z = position[2];
+  frame.transform.rotation.w = quaternion[0];
+  frame.transform.rotation.x = quaternion[1];
+  frame.transform.rotation.y = quaternion[2];
+  frame.transform.rotation.z = quaternion[3];
+  return frame;
+}
 
 sensor_msgs::Image imageMsg(const sim::CameraImages& images, bool depth, const ros::Time& stamp, const std::string& frame) {
   sensor_msgs::Image msg;
@@ -75,6 +109,7 @@ class SimBridge {
         process_settings_(sim::ProcessSettings::load(settings_.process_config)),
         clock_(nh.advertise<rosgraph_msgs::Clock>("/clock", 10)),
         joints_(nh.advertise<sensor_msgs::JointState>("/joint_states", 10)),
+        instance_labels_(nh.advertise<InstanceLabels>("/camera/instance_labels", 1, true)),
         arm_(private_nh, "arm", [this](const auto& goal) { followTrajectory(goal, arm_); }, false),
         base_(private_nh, "base", [this](const auto& goal) { followTrajectory(goal, base_); }, false),
         gripper_(private_nh, "gripper", [this](const auto& goal) { grip(goal); }, false) {
@@ -83,6 +118,7 @@ class SimBridge {
       rgb_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/rgb/image_raw", 2));
       depth_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/depth/image_raw", 2));
       info_.push_back(nh.advertise<sensor_msgs::CameraInfo>("/camera/" + camera + "/camera_info", 2));
+      segmentation_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/segmentation/image_raw", 2));
     }
     services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
     services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
@@ -120,7 +156,9 @@ class SimBridge {
     world_ = std::make_unique<sim::SimWorld>(settings_.scenes_dir, settings_.domain, variant, seed, settings_.image_width,
                                              settings_.image_height);
     process_ = std::make_unique<sim::ProcessModel>(*world_, process_settings_);
+    depth_noise_.seed(seed);
     publishCameraFrames();
+    publishInstanceLabels();
     ROS_INFO("sim_bridge: %s/%s, seed %u: %d bodies, %d actuators", settings_.domain.c_str(), variant.c_str(), seed,
              world_->model()->nbody, world_->model()->nu);
   }
@@ -137,24 +175,31 @@ class SimBridge {
   }
 
   geometry_msgs::TransformStamped cameraFrame(const std::string& camera) const {
-    const int id = sim::requireId(world_->model(), mjOBJ_CAMERA, camera);
-    mjtNum mujoco_quat[4], optical[4];
-    mju_mat2Quat(mujoco_quat, world_->data()->cam_xmat + 9 * id);
-    const mjtNum half_turn_about_x[4] = {0, 1, 0, 0};
-    mju_mulQuat(optical, mujoco_quat, half_turn_about_x);
-    geometry_msgs::TransformStamped frame;
-    frame.header.stamp = now();
-    frame.header.frame_id = "world";
-    frame.child_frame_id = camera + "_optical_frame";
-    const mjtNum* position = world_->data()->cam_xpos + 3 * id;
-    frame.transform.translation.x = position[0];
-    frame.transform.translation.y = position[1];
-    frame.transform.translation.z = position[2];
-    frame.transform.rotation.w = optical[0];
-    frame.transform.rotation.x = optical[1];
-    frame.transform.rotation.y = optical[2];
-    frame.transform.rotation.z = optical[3];
-    return frame;
+    const sim::Pose pose = world_->opticalFrame(camera);
+    return transformMsg(camera + "_optical_frame", pose.position, pose.quaternion, now());
+  }
+
+  // The floor of each region (a site that moves with its drawer or shelf).
+  std::vector<geometry_msgs::TransformStamped> regionFrames() const {
+    std::vector<geometry_msgs::TransformStamped> frames;
+    const double level[4] = {1, 0, 0, 0};
+    for (const auto& region : world_->domain().regions) {
+      const int site = sim::requireId(world_->model(), mjOBJ_SITE, region.site);
+      frames.push_back(transformMsg("region_" + region.id, world_->data()->site_xpos + 3 * site, level, now()));
+    }
+    return frames;
+  }
+
+  void publishInstanceLabels() {
+    InstanceLabels labels;
+    labels.header.stamp = now();
+    for (const auto& object : world_->variant().objects) {
+      labels.categories.push_back(object.category);
+      labels.tip_types.push_back(object.tip);
+      const auto tip = object.size.find("tip_size");
+      labels.tip_sizes.push_back(tip == object.size.end() ? 0.0 : tip->second);
+    }
+    instance_labels_.publish(labels);
   }
 
   void publishState() {
@@ -180,17 +225,28 @@ class SimBridge {
     const double yaw = world_->jointPosition("base_yaw");
     base.transform.rotation.z = std::sin(yaw / 2);
     base.transform.rotation.w = std::cos(yaw / 2);
-    tf_.sendTransform({base, cameraFrame("head_camera")});
+    auto frames = regionFrames();
+    frames.push_back(base);
+    frames.push_back(cameraFrame("head_camera"));
+    tf_.sendTransform(frames);
+  }
+
+  // The scene cameras' views, with the depth sensor's noise.
+  std::vector<sim::CameraImages> sensedViews() {
+    auto views = world_->renderViews();
+    for (auto& view : views) sim::addDepthNoise(view, settings_.depth_noise, depth_noise_);
+    return views;
   }
 
   void publishImages() {
-    const auto views = world_->renderViews();
+    const auto views = sensedViews();
     const auto& cameras = world_->domain().cameras;
     for (size_t i = 0; i < views.size(); ++i) {
       const std::string frame = cameras[i] + "_optical_frame";
       rgb_[i].publish(imageMsg(views[i], false, now(), frame));
       depth_[i].publish(imageMsg(views[i], true, now(), frame));
       info_[i].publish(cameraInfo(views[i].intrinsics, now(), frame));
+      segmentation_[i].publish(segmentationMsg(world_->instanceImage(views[i]), views[i].intrinsics, now(), frame));
     }
   }
 
@@ -211,7 +267,7 @@ class SimBridge {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
       world_->openRegion(request.region);
-      const auto views = world_->renderViews();
+      const auto views = sensedViews();
       for (size_t i = 0; i < views.size(); ++i) {
         const std::string frame = world_->domain().cameras[i] + "_optical_frame";
         response.rgb.push_back(imageMsg(views[i], false, now(), frame));
@@ -326,8 +382,9 @@ class SimBridge {
   std::mutex mutex_;
   std::unique_ptr<sim::SimWorld> world_;
   std::unique_ptr<sim::ProcessModel> process_;
-  ros::Publisher clock_, joints_;
-  std::vector<ros::Publisher> rgb_, depth_, info_;
+  ros::Publisher clock_, joints_, instance_labels_;
+  std::vector<ros::Publisher> rgb_, depth_, info_, segmentation_;
+  std::mt19937 depth_noise_;
   std::vector<ros::ServiceServer> services_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
@@ -354,8 +411,9 @@ int main(int argc, char** argv) {
   settings.seat_reach = private_nh.param("seat_reach", 1.0);
   settings.image_width = private_nh.param("image_width", 0);
   settings.image_height = private_nh.param("image_height", 0);
-  if (settings.publish_rate <= 0 || settings.real_time_factor < 0) {
-    ROS_FATAL("sim_bridge: ~publish_rate must be > 0 and ~real_time_factor >= 0");
+  settings.depth_noise = private_nh.param("depth_noise", 0.001);
+  if (settings.publish_rate <= 0 || settings.real_time_factor < 0 || settings.depth_noise < 0) {
+    ROS_FATAL("sim_bridge: ~publish_rate must be > 0, ~real_time_factor and ~depth_noise >= 0");
     return 1;
   }
   try {

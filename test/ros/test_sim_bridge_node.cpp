@@ -45,7 +45,7 @@ TEST(SimBridge, PublishesSimTimeJointsAndThreeCameraStreams) {
     EXPECT_EQ(rgb->encoding, "rgb8");
     EXPECT_EQ(depth->encoding, "32FC1");
     EXPECT_EQ(rgb->width, 640U);
-    EXPECT_EQ(info->K[2], 320.0);
+    EXPECT_EQ(info->K[2], 319.5);  // ROS convention: pixel centres at integers
     EXPECT_EQ(info->header.frame_id, view + "_optical_frame");
   }
   EXPECT_GT(waitFor<rosgraph_msgs::Clock>("/clock")->clock, first->clock);

@@ -35,7 +35,8 @@ std::vector<std::vector<std::string>> labelGroups(const FieldReader& reader) {
 std::map<std::string, double> probabilities(const FieldReader& reader, const std::string& key) {
   std::map<std::string, double> result;
   const std::string path = core::childPath(reader.path(), key);
-  if (!reader.has(key) || !reader.node().at(key).is_object()) {
+  if (!reader.has(key)) return result;  // rosparam drops empty maps
+  if (!reader.node().at(key).is_object()) {
     reader.diagnostics().add(path, "must be a map of category to probability");
     return result;
   }
