@@ -44,21 +44,6 @@ struct Settings {
   double publish_rate = 5.0, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
 };
 
-// Instance index per pixel, -1 for background.
-sensor_msgs::Image segmentationMsg(const std::vector<int>& instances, const sim::Intrinsics& k, const ros::Time& stamp,
-                                   const std::string& frame) {
-  sensor_msgs::Image msg;
-  msg.header.stamp = stamp;
-  msg.header.frame_id = frame;
-  msg.width = k.width;
-  msg.height = k.height;
-  msg.encoding = "32SC1";
-  msg.step = msg.width * 4;
-  const auto* bytes = reinterpret_cast<const uint8_t*>(instances.data());
-  msg.data.assign(bytes, bytes + static_cast<size_t>(msg.step) * msg.height);
-  return msg;
-}
-
 geometry_msgs::TransformStamped transformMsg(const std::string& child, const double position[3], const double quaternion[4],
                                              const ros::Time& stamp) {
   geometry_msgs::TransformStamped frame;
@@ -75,17 +60,33 @@ geometry_msgs::TransformStamped transformMsg(const std::string& child, const dou
   return frame;
 }
 
-sensor_msgs::Image imageMsg(const sim::CameraImages& images, bool depth, const ros::Time& stamp, const std::string& frame) {
+// One image of `k`'s size from row-major pixels of `bytes_per_pixel` bytes.
+sensor_msgs::Image imageMsg(const void* pixels, int bytes_per_pixel, const std::string& encoding, const sim::Intrinsics& k,
+                            const ros::Time& stamp, const std::string& frame) {
   sensor_msgs::Image msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = frame;
-  msg.width = images.intrinsics.width;
-  msg.height = images.intrinsics.height;
-  msg.encoding = depth ? "32FC1" : "rgb8";
-  msg.step = msg.width * (depth ? 4 : 3);
-  const auto* bytes = depth ? reinterpret_cast<const uint8_t*>(images.depth.data()) : images.rgb.data();
+  msg.width = k.width;
+  msg.height = k.height;
+  msg.encoding = encoding;
+  msg.step = msg.width * bytes_per_pixel;
+  const auto* bytes = static_cast<const uint8_t*>(pixels);
   msg.data.assign(bytes, bytes + static_cast<size_t>(msg.step) * msg.height);
   return msg;
+}
+
+sensor_msgs::Image rgbMsg(const sim::CameraImages& images, const ros::Time& stamp, const std::string& frame) {
+  return imageMsg(images.rgb.data(), 3, "rgb8", images.intrinsics, stamp, frame);
+}
+
+sensor_msgs::Image depthMsg(const sim::CameraImages& images, const ros::Time& stamp, const std::string& frame) {
+  return imageMsg(images.depth.data(), 4, "32FC1", images.intrinsics, stamp, frame);
+}
+
+// Instance index per pixel, -1 for background.
+sensor_msgs::Image segmentationMsg(const std::vector<int>& instances, const sim::Intrinsics& k, const ros::Time& stamp,
+                                   const std::string& frame) {
+  return imageMsg(instances.data(), 4, "32SC1", k, stamp, frame);
 }
 
 sensor_msgs::CameraInfo cameraInfo(const sim::Intrinsics& k, const ros::Time& stamp, const std::string& frame) {
@@ -243,8 +244,8 @@ class SimBridge {
     const auto& cameras = world_->domain().cameras;
     for (size_t i = 0; i < views.size(); ++i) {
       const std::string frame = cameras[i] + "_optical_frame";
-      rgb_[i].publish(imageMsg(views[i], false, now(), frame));
-      depth_[i].publish(imageMsg(views[i], true, now(), frame));
+      rgb_[i].publish(rgbMsg(views[i], now(), frame));
+      depth_[i].publish(depthMsg(views[i], now(), frame));
       info_[i].publish(cameraInfo(views[i].intrinsics, now(), frame));
       segmentation_[i].publish(segmentationMsg(world_->instanceImage(views[i]), views[i].intrinsics, now(), frame));
     }
@@ -270,8 +271,8 @@ class SimBridge {
       const auto views = sensedViews();
       for (size_t i = 0; i < views.size(); ++i) {
         const std::string frame = world_->domain().cameras[i] + "_optical_frame";
-        response.rgb.push_back(imageMsg(views[i], false, now(), frame));
-        response.depth.push_back(imageMsg(views[i], true, now(), frame));
+        response.rgb.push_back(rgbMsg(views[i], now(), frame));
+        response.depth.push_back(depthMsg(views[i], now(), frame));
         response.camera_info.push_back(cameraInfo(views[i].intrinsics, now(), frame));
       }
       response.success = true;

@@ -1,11 +1,7 @@
 #include "grab_tamp/perception/depth_segmentation.h"
 
-#include <pcl/ModelCoefficients.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -14,7 +10,7 @@
 namespace grab_tamp::perception {
 namespace {
 
-constexpr double kSupportAngle = 5.0 * 3.14159265358979323846 / 180.0;
+constexpr int kSupportIterations = 100;
 constexpr double kMinSupportFraction = 0.2;
 constexpr int kRingGap = 2, kRingOuter = 6;  // pixels: the ring around a mask that shows its surroundings
 constexpr size_t kMinRingPoints = 10;
@@ -37,19 +33,9 @@ std::vector<pcl::PointIndices> clusters(const Cloud::Ptr& cloud, double toleranc
 // the counter or table the object stands on.
 std::vector<bool> supportPlane(const Cloud::Ptr& cloud, const GeometrySettings& geometry) {
   std::vector<bool> on_plane(cloud->size(), false);
-  pcl::SACSegmentation<pcl::PointXYZ> ransac;
-  ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  ransac.setMethodType(pcl::SAC_RANSAC);
-  ransac.setAxis(Eigen::Vector3f::UnitZ());
-  ransac.setEpsAngle(kSupportAngle);
-  ransac.setDistanceThreshold(geometry.support_plane_tolerance);
-  ransac.setMaxIterations(100);
-  ransac.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients plane;
-  ransac.segment(inliers, plane);
-  if (inliers.indices.size() < kMinSupportFraction * cloud->size()) return on_plane;
-  for (int i : inliers.indices) on_plane[i] = true;
+  const std::vector<int> inliers = horizontalPlane(cloud, geometry.support_plane_tolerance, kSupportIterations);
+  if (inliers.size() < kMinSupportFraction * cloud->size()) return on_plane;
+  for (int i : inliers) on_plane[i] = true;
   return on_plane;
 }
 

@@ -16,6 +16,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kLeafGrowth = 1.5f;
+constexpr double kHorizontalTolerance = 5.0 * kPi / 180.0;
+constexpr int kSupportIterations = 200;
 constexpr size_t kMinCavityPoints = 5;
 constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
 constexpr double kUnseenFloorStddev = 0.3;  // relative, of a depth whose floor no camera saw
@@ -140,26 +142,15 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
 // The largest horizontal plane near the top of the object, if it holds a
 // good fraction of the object's points: a table top, a seat, a tray.
 void measureSupport(const Cloud::ConstPtr& cloud, const GeometrySettings& s, const Uncertainty& u, ObjectGeometry& g) {
-  pcl::SACSegmentation<pcl::PointXYZ> ransac;
-  ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  ransac.setMethodType(pcl::SAC_RANSAC);
-  ransac.setAxis(Eigen::Vector3f::UnitZ());
-  ransac.setEpsAngle(5.0 * kPi / 180.0);
-  ransac.setDistanceThreshold(s.support_plane_tolerance);
-  ransac.setMaxIterations(200);
-  ransac.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients plane;
-  ransac.segment(inliers, plane);
-  if (inliers.indices.size() < static_cast<size_t>(s.min_support_fraction * cloud->size()) || inliers.indices.size() < 10)
-    return;
+  const std::vector<int> inliers = horizontalPlane(cloud, s.support_plane_tolerance, kSupportIterations);
+  if (inliers.size() < static_cast<size_t>(s.min_support_fraction * cloud->size()) || inliers.size() < 10) return;
   std::vector<cv::Point2f> top;
   double height = 0;
-  for (int i : inliers.indices) {
+  for (int i : inliers) {
     top.emplace_back((*cloud)[i].x, (*cloud)[i].y);
     height += (*cloud)[i].z;
   }
-  height /= static_cast<double>(inliers.indices.size());
+  height /= static_cast<double>(inliers.size());
   const double object_top = g.position[2] + 0.5 * g.extents.height->value;
   if (height < object_top - 2 * s.rim_band) return;
   const cv::RotatedRect box = cv::minAreaRect(top);
@@ -221,6 +212,21 @@ double pixelFootprint(const SensorFrame& frame, const Cloud& cloud) {
   double range = 0;
   for (const auto& p : cloud) range += (Eigen::Vector3d(p.x, p.y, p.z) - eye).norm();
   return range / static_cast<double>(cloud.size()) / frame.camera.fx;
+}
+
+std::vector<int> horizontalPlane(const Cloud::ConstPtr& cloud, double tolerance, int iterations) {
+  pcl::SACSegmentation<pcl::PointXYZ> ransac;
+  ransac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  ransac.setMethodType(pcl::SAC_RANSAC);
+  ransac.setAxis(Eigen::Vector3f::UnitZ());
+  ransac.setEpsAngle(kHorizontalTolerance);
+  ransac.setDistanceThreshold(tolerance);
+  ransac.setMaxIterations(iterations);
+  ransac.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients plane;
+  ransac.segment(inliers, plane);
+  return inliers.indices;
 }
 
 Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearance) {

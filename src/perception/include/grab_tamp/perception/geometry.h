@@ -48,6 +48,9 @@ std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, dou
 // mask spills onto around the object's foot).
 Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearance);
 
+// The inliers of the largest plane within 5 degrees of horizontal (RANSAC).
+std::vector<int> horizontalPlane(const Cloud::ConstPtr& cloud, double tolerance, int iterations);
+
 // The footprint of one pixel at the cloud's mean range from the camera.
 double pixelFootprint(const SensorFrame& frame, const Cloud& cloud);
 
