@@ -21,8 +21,8 @@ add_action_files(DIRECTORY action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)
 
 catkin_package(
-  INCLUDE_DIRS src/core/include src/planning/include src/fm/include src/sim/include src/perception/include
-  LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception
+  INCLUDE_DIRS src/core/include src/planning/include src/fm/include src/sim/include src/perception/include src/motion/include
+  LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception grab_tamp_motion
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs
                  trajectory_msgs actionlib actionlib_msgs tf2_ros tf2_eigen rosgraph_msgs)
 
@@ -32,6 +32,7 @@ add_subdirectory(src/planning)
 add_subdirectory(src/fm)
 add_subdirectory(src/sim)
 add_subdirectory(src/perception)
+add_subdirectory(src/motion)
 add_subdirectory(src/cli)
 add_subdirectory(src/nodes)
 
@@ -41,9 +42,9 @@ endif()
 
 add_subdirectory(scripts/bench)
 
-install(TARGETS grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception grab_tamp_ground grab_tamp_plan grab_tamp_build_problem
+install(TARGETS grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception grab_tamp_motion grab_tamp_ground grab_tamp_plan grab_tamp_build_problem
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/core/include/ src/planning/include/ src/fm/include/ src/sim/include/ src/perception/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY src/core/include/ src/planning/include/ src/fm/include/ src/sim/include/ src/perception/include/ src/motion/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

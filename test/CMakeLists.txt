@@ -108,3 +108,9 @@ add_rostest_gtest(test_perception_nodes ros/perception_nodes.test ros/test_perce
 target_link_libraries(test_perception_nodes ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 target_include_directories(test_perception_nodes PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_perception_nodes sim_bridge_node perception_node observed_graph_node ${PROJECT_NAME}_generate_messages_cpp)
+
+# Motion on the real Kitchen model: kinematics, FCL, OMPL, timing.
+catkin_add_gtest(test_motion motion/test_motion.cpp)
+target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_motion PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+                           GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -17,6 +17,11 @@ add_executable(bench_perception bench_perception.cpp)
 target_link_libraries(bench_perception PRIVATE grab_tamp_perception grab_tamp_sim)
 target_compile_definitions(bench_perception PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                            GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
+# Arm planning: time and success over random reachable targets.
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE grab_tamp_motion grab_tamp_sim)
+target_compile_definitions(bench_motion PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                           GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: benchmarks are not built (scripts/setup-debian.sh installs it)")
 endif()

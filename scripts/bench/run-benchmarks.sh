@@ -9,3 +9,5 @@ for bench in bench_grounding bench_planner bench_sim; do
 done
 # Perception against ground truth: Markdown tables of errors, precision/recall and time.
 "$repo/.ws/devel/lib/grab_tamp/bench_perception" 2>/dev/null
+# Arm planning over 100 random reachable targets in the Kitchen.
+"$repo/.ws/devel/lib/grab_tamp/bench_motion"

@@ -1,0 +1,29 @@
+# Motion: kinematics, collision checking, planning and timing. SI units
+# (metres, radians, seconds).
+robot:
+  root_body: base             # every geom below it is the robot's
+  arm_joints: [arm_1, arm_2, arm_3, arm_4, arm_5, arm_6, arm_7]
+  base_joints: [base_x, base_y, base_yaw]
+  hand_site: grasp_site       # the point between the finger pads
+  rest_posture: [0.0, -1.2, 0.0, 2.0, 0.0, 0.5, 0.0]  # hand 0.4 m ahead at 0.84 m, pointing down
+
+ik:
+  max_iterations: 150
+  damping: 0.05               # damped least squares: lambda
+  position_tolerance: 0.003
+  orientation_tolerance: 0.03 # radians
+  restarts: 8                 # random seeds tried after the given one
+  posture_weight: 0.02        # null-space pull towards the rest posture
+
+planning:
+  planner: RRTConnect         # RRTConnect | RRT | PRM | KPIECE1 | BKPIECE1 | LBKPIECE1
+  timeout: 1.0                # seconds per motion
+  resolution: 0.01            # validity checking, as a fraction of the state space's extent
+  simplify: true              # shortcutting and smoothing of the solution
+  collision_margin: 0.005     # robot geoms are inflated by this much
+
+limits:
+  max_velocity: 1.0           # rad/s per arm joint
+  max_acceleration: 2.0       # rad/s^2
+  base_velocity: 0.5          # m/s and rad/s
+  base_acceleration: 1.0

@@ -1,0 +1,61 @@
+#pragma once
+// FCL collision objects mirrored from the MuJoCo model: every geom becomes a
+// box, cylinder, capsule, sphere or mesh BVH at its pose in the kinematic
+// model's mirror. The robot's geoms (below robot.root_body, inflated by a
+// margin) are checked against the world's and against each other, except
+// pairs in one body, in adjacent bodies, or touching at the rest posture.
+// A held object moves with the hand and is checked against the world.
+#include <fcl/fcl.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grab_tamp/motion/kinematic_model.h"
+
+namespace grab_tamp::motion {
+
+class CollisionWorld {
+ public:
+  CollisionWorld(KinematicModel& kinematics, double margin);
+
+  // Moves the world's objects to the mirror's current state (drawers and
+  // doors as they are, objects where they stand). Call after setWorldState.
+  void refreshWorld();
+
+  // Whether the robot, in the mirror's base pose and arm configuration `q`,
+  // touches the world or itself. Updates the mirror's arm.
+  bool armInCollision(const Eigen::VectorXd& q);
+  // The same for the mirror's current configuration.
+  bool inCollision();
+  // The geom names of the first colliding pair, for a reason; empty when free.
+  std::pair<std::string, std::string> firstContact();
+
+  // Treats the body `object` (a free object) as part of the hand from now on.
+  void attach(const std::string& object);
+  void detach();
+  const std::string& held() const { return held_name_; }
+
+ private:
+  struct Part {
+    int geom;
+    int body;
+    std::shared_ptr<fcl::CollisionObjectd> object;
+  };
+
+  void placeRobot();
+  bool collides(std::pair<int, int>* contact);
+
+  KinematicModel& kinematics_;
+  double margin_;
+  std::vector<Part> robot_, world_;
+  std::unique_ptr<fcl::BroadPhaseCollisionManagerd> world_manager_;
+  std::vector<std::pair<size_t, size_t>> self_pairs_;  // indices into robot_
+  std::vector<size_t> held_parts_;                     // indices into world_ of the held object's geoms
+  std::vector<fcl::Transform3d> held_geom_offsets_;    // each of them in the held object's frame
+  std::string held_name_;
+  int held_body_ = -1, hand_body_ = -1;
+  Eigen::Isometry3d hand_to_held_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace grab_tamp::motion

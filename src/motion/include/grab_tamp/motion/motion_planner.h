@@ -1,0 +1,52 @@
+#pragma once
+// Collision-free motion with OMPL: the arm in joint space (the planner named
+// by planning.planner, RRTConnect by default), validity from the FCL
+// collision world at the configured resolution, then shortcutting and
+// smoothing; the base in SE(2) with the arm held as it is.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grab_tamp/motion/collision_world.h"
+
+namespace grab_tamp::motion {
+
+enum class PlanStatus { Solved, StartInCollision, GoalInCollision, Timeout };
+const char* toString(PlanStatus status);
+
+struct JointPath {
+  PlanStatus status = PlanStatus::Timeout;
+  std::vector<Eigen::VectorXd> waypoints;  // start first, goal last
+  double planning_seconds = 0;
+  std::string detail;  // the colliding pair for a start or goal in collision
+};
+
+struct BasePath {
+  PlanStatus status = PlanStatus::Timeout;
+  std::vector<BasePose> waypoints;
+  double planning_seconds = 0;
+  std::string detail;
+};
+
+// Bounds of the base's workspace (x, y) in the world.
+struct BaseBounds {
+  double min_x = -3, max_x = 3, min_y = -3, max_y = 3;
+};
+
+class MotionPlanner {
+ public:
+  MotionPlanner(KinematicModel& kinematics, CollisionWorld& collisions, PlanningSettings settings);
+
+  // From `start` to `goal` with the base where the mirror has it.
+  JointPath planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal);
+  // From the mirror's base pose to `goal`, the arm as the mirror has it.
+  BasePath planBase(const BasePose& goal, const BaseBounds& bounds);
+
+ private:
+  KinematicModel& kinematics_;
+  CollisionWorld& collisions_;
+  PlanningSettings settings_;
+};
+
+}  // namespace grab_tamp::motion

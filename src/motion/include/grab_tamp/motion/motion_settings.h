@@ -1,0 +1,51 @@
+#pragma once
+// Every tunable number of motion, from config/motion.yaml.
+#include <string>
+#include <vector>
+
+#include "grab_tamp/core/document.h"
+
+namespace grab_tamp::motion {
+
+struct RobotSettings {
+  std::string root_body = "base";
+  std::vector<std::string> arm_joints, base_joints;
+  std::string hand_site = "grasp_site";
+  std::vector<double> rest_posture;
+};
+
+struct IkSettings {
+  int max_iterations = 150;
+  double damping = 0.05;
+  double position_tolerance = 0.003, orientation_tolerance = 0.03;
+  int restarts = 8;
+  double posture_weight = 0.02;
+};
+
+struct PlanningSettings {
+  std::string planner = "RRTConnect";
+  double timeout = 1.0, resolution = 0.01;
+  bool simplify = true;
+  double collision_margin = 0.005;
+};
+
+struct LimitSettings {
+  double max_velocity = 1.0, max_acceleration = 2.0;
+  double base_velocity = 0.5, base_acceleration = 1.0;
+};
+
+struct MotionSettings {
+  RobotSettings robot;
+  IkSettings ik;
+  PlanningSettings planning;
+  LimitSettings limits;
+
+  // Throws core::InputError naming the file and field.
+  static MotionSettings fromDocument(const core::Json& document, const std::string& source);
+  static MotionSettings load(const std::string& path);
+};
+
+// The planners the `planning.planner` field may name.
+const std::vector<std::string>& knownPlanners();
+
+}  // namespace grab_tamp::motion

@@ -1,0 +1,219 @@
+#include "grab_tamp/motion/collision_world.h"
+
+#include <algorithm>
+
+#include "grab_tamp/motion/motion_error.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+using Shape = std::shared_ptr<fcl::CollisionGeometryd>;
+
+Shape meshShape(const mjModel* m, int mesh) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> vertices;
+  std::vector<fcl::Triangle> triangles;
+  for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+    const float* p = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+    vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (int f = 0; f < m->mesh_facenum[mesh]; ++f) {
+    const int* t = m->mesh_face + 3 * (m->mesh_faceadr[mesh] + f);
+    triangles.emplace_back(t[0], t[1], t[2]);
+  }
+  bvh->beginModel();
+  bvh->addSubModel(vertices, triangles);
+  bvh->endModel();
+  return bvh;
+}
+
+// The FCL shape of a geom, grown by `margin`; nullptr for planes (the floor
+// is below everything the robot moves) and types FCL has no shape for.
+Shape shapeOf(const mjModel* m, int geom, double margin) {
+  const mjtNum* size = m->geom_size + 3 * geom;
+  switch (m->geom_type[geom]) {
+    case mjGEOM_BOX: return std::make_shared<fcl::Boxd>(2 * (size[0] + margin), 2 * (size[1] + margin), 2 * (size[2] + margin));
+    case mjGEOM_SPHERE: return std::make_shared<fcl::Sphered>(size[0] + margin);
+    case mjGEOM_CAPSULE: return std::make_shared<fcl::Capsuled>(size[0] + margin, 2 * size[1]);
+    case mjGEOM_CYLINDER: return std::make_shared<fcl::Cylinderd>(size[0] + margin, 2 * (size[1] + margin));
+    case mjGEOM_ELLIPSOID: return std::make_shared<fcl::Sphered>(std::max({size[0], size[1], size[2]}) + margin);
+    case mjGEOM_MESH: return meshShape(m, m->geom_dataid[geom]);
+    default: return nullptr;
+  }
+}
+
+bool inSubtree(const mjModel* m, int body, int root) {
+  for (; body > 0; body = m->body_parentid[body])
+    if (body == root) return true;
+  return body == root;
+}
+
+fcl::Transform3d poseOf(const mjData* d, int geom) {
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * geom);
+  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * geom);
+  return pose;
+}
+
+struct ContactSearch {
+  bool found = false;
+  const void* first = nullptr;
+  const void* second = nullptr;
+};
+
+bool stopAtFirstContact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* context) {
+  auto* search = static_cast<ContactSearch*>(context);
+  if (!a->isFree() && !b->isFree() && a->getUserData() != b->getUserData()) {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(a, b, request, result) > 0) {
+      search->found = true;
+      search->first = a->getUserData();
+      search->second = b->getUserData();
+    }
+  }
+  return search->found;
+}
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
+    : kinematics_(kinematics), margin_(margin), world_manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
+  const mjModel* m = kinematics.model();
+  const int root = mj_name2id(m, mjOBJ_BODY, kinematics.robot().root_body.c_str());
+  if (root < 0) throw MotionError("the model has no body '" + kinematics.robot().root_body + "'");
+  hand_body_ = m->site_bodyid[mj_name2id(m, mjOBJ_SITE, kinematics.robot().hand_site.c_str())];
+  kinematics_.forward();
+  for (int geom = 0; geom < m->ngeom; ++geom) {
+    const bool robot = inSubtree(m, m->geom_bodyid[geom], root);
+    Shape shape = shapeOf(m, geom, robot ? margin : 0.0);
+    if (!shape) continue;
+    Part part{geom, m->geom_bodyid[geom], std::make_shared<fcl::CollisionObjectd>(shape, poseOf(kinematics_.data(), geom))};
+    part.object->setUserData(reinterpret_cast<void*>(static_cast<intptr_t>(geom + 1)));
+    (robot ? robot_ : world_).push_back(part);
+  }
+  for (const auto& part : world_) world_manager_->registerObject(part.object.get());
+  world_manager_->setup();
+  // Self-collision pairs: not one body, not parent and child, not touching at rest.
+  const Eigen::VectorXd arm = kinematics_.arm();
+  kinematics_.setArm(kinematics_.restPosture());
+  placeRobot();
+  for (size_t a = 0; a < robot_.size(); ++a)
+    for (size_t b = a + 1; b < robot_.size(); ++b) {
+      const int ba = robot_[a].body, bb = robot_[b].body;
+      if (ba == bb || m->body_parentid[ba] == bb || m->body_parentid[bb] == ba) continue;
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      if (fcl::collide(robot_[a].object.get(), robot_[b].object.get(), request, result) == 0) self_pairs_.emplace_back(a, b);
+    }
+  kinematics_.setArm(arm);
+}
+
+void CollisionWorld::refreshWorld() {
+  kinematics_.forward();
+  for (auto& part : world_) {
+    part.object->setTransform(poseOf(kinematics_.data(), part.geom));
+    part.object->computeAABB();
+  }
+  world_manager_->update();
+}
+
+void CollisionWorld::placeRobot() {
+  kinematics_.forward();
+  const mjData* d = kinematics_.data();
+  for (auto& part : robot_) {
+    part.object->setTransform(poseOf(d, part.geom));
+    part.object->computeAABB();
+  }
+  if (held_body_ < 0) return;
+  fcl::Transform3d hand = fcl::Transform3d::Identity();
+  hand.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * hand_body_);
+  hand.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * hand_body_);
+  for (size_t i = 0; i < held_parts_.size(); ++i) {
+    auto& object = world_[held_parts_[i]].object;
+    object->setTransform(hand * hand_to_held_ * held_geom_offsets_[i]);
+    object->computeAABB();
+  }
+}
+
+bool CollisionWorld::armInCollision(const Eigen::VectorXd& q) {
+  kinematics_.setArm(q);
+  return inCollision();
+}
+
+bool CollisionWorld::inCollision() { return collides(nullptr); }
+
+std::pair<std::string, std::string> CollisionWorld::firstContact() {
+  std::pair<int, int> contact{-1, -1};
+  if (!collides(&contact)) return {};
+  const mjModel* m = kinematics_.model();
+  auto name = [&](int geom) {
+    const char* text = mj_id2name(m, mjOBJ_GEOM, geom);
+    return text ? std::string(text) : "geom " + std::to_string(geom);
+  };
+  return {name(contact.first), name(contact.second)};
+}
+
+bool CollisionWorld::collides(std::pair<int, int>* contact) {
+  placeRobot();
+  const auto geom_of = [](const void* data) { return static_cast<int>(reinterpret_cast<intptr_t>(data)) - 1; };
+  std::vector<const Part*> moving;
+  for (const auto& part : robot_) moving.push_back(&part);
+  for (size_t index : held_parts_) moving.push_back(&world_[index]);
+  for (const Part* part : moving) {
+    ContactSearch search;
+    world_manager_->collide(part->object.get(), &search, stopAtFirstContact);
+    if (!search.found) continue;
+    const int a = geom_of(search.first), b = geom_of(search.second);
+    if (contact) *contact = {part->geom, a == part->geom ? b : a};
+    return true;
+  }
+  for (const auto& [a, b] : self_pairs_) {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(robot_[a].object.get(), robot_[b].object.get(), request, result) > 0) {
+      if (contact) *contact = {robot_[a].geom, robot_[b].geom};
+      return true;
+    }
+  }
+  return false;
+}
+
+void CollisionWorld::attach(const std::string& object) {
+  const mjModel* m = kinematics_.model();
+  const int body = mj_name2id(m, mjOBJ_BODY, object.c_str());
+  if (body < 0) throw MotionError("the model has no object '" + object + "' to attach");
+  kinematics_.forward();
+  const mjData* d = kinematics_.data();
+  auto pose = [&](const mjtNum* position, const mjtNum* rotation) {
+    fcl::Transform3d t = fcl::Transform3d::Identity();
+    t.translation() = Eigen::Map<const Eigen::Vector3d>(position);
+    t.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation);
+    return t;
+  };
+  const fcl::Transform3d hand = pose(d->xpos + 3 * hand_body_, d->xmat + 9 * hand_body_);
+  const fcl::Transform3d held = pose(d->xpos + 3 * body, d->xmat + 9 * body);
+  hand_to_held_ = hand.inverse() * held;
+  held_parts_.clear();
+  held_geom_offsets_.clear();
+  for (size_t i = 0; i < world_.size(); ++i)
+    if (world_[i].body == body) {
+      held_parts_.push_back(i);
+      held_geom_offsets_.push_back(held.inverse() * poseOf(d, world_[i].geom));
+      world_manager_->unregisterObject(world_[i].object.get());  // it moves with the hand, not with the world
+    }
+  world_manager_->update();
+  held_body_ = body;
+  held_name_ = object;
+}
+
+void CollisionWorld::detach() {
+  for (size_t index : held_parts_) world_manager_->registerObject(world_[index].object.get());
+  held_body_ = -1;
+  held_name_.clear();
+  held_parts_.clear();
+  held_geom_offsets_.clear();
+  refreshWorld();
+}
+
+}  // namespace grab_tamp::motion

@@ -1,0 +1,153 @@
+#include "grab_tamp/motion/motion_planner.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+
+#include "grab_tamp/motion/motion_error.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& space) {
+  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(space);
+  if (name == "RRT") return std::make_shared<og::RRT>(space);
+  if (name == "PRM") return std::make_shared<og::PRM>(space);
+  if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(space);
+  if (name == "BKPIECE1") return std::make_shared<og::BKPIECE1>(space);
+  if (name == "LBKPIECE1") return std::make_shared<og::LBKPIECE1>(space);
+  throw MotionError("unknown planner '" + name + "'");
+}
+
+std::string contactText(CollisionWorld& collisions) {
+  const auto [a, b] = collisions.firstContact();
+  return a + " touches " + b;
+}
+
+// Solves a SimpleSetup whose start and goal are set; fills the status.
+template <typename Path>
+bool solve(og::SimpleSetup& setup, const PlanningSettings& settings, Path& result) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  setup.setPlanner(makePlanner(settings.planner, setup.getSpaceInformation()));
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(settings.resolution);
+  const auto started = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = setup.solve(settings.timeout);
+  if (status == ob::PlannerStatus::EXACT_SOLUTION && settings.simplify) setup.simplifySolution();
+  result.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.status = status == ob::PlannerStatus::EXACT_SOLUTION ? PlanStatus::Solved : PlanStatus::Timeout;
+  return result.status == PlanStatus::Solved;
+}
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Solved: return "solved";
+    case PlanStatus::StartInCollision: return "start in collision";
+    case PlanStatus::GoalInCollision: return "goal in collision";
+    case PlanStatus::Timeout: return "planning timeout";
+  }
+  return "?";
+}
+
+MotionPlanner::MotionPlanner(KinematicModel& kinematics, CollisionWorld& collisions, PlanningSettings settings)
+    : kinematics_(kinematics), collisions_(collisions), settings_(std::move(settings)) {}
+
+JointPath MotionPlanner::planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal) {
+  JointPath result;
+  const int n = kinematics_.armDofs();
+  if (collisions_.armInCollision(start)) {
+    result.status = PlanStatus::StartInCollision;
+    result.detail = contactText(collisions_);
+    return result;
+  }
+  if (collisions_.armInCollision(goal)) {
+    result.status = PlanStatus::GoalInCollision;
+    result.detail = contactText(collisions_);
+    return result;
+  }
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (int i = 0; i < n; ++i) {
+    bounds.setLow(i, kinematics_.lowerLimits()[i]);
+    bounds.setHigh(i, kinematics_.upperLimits()[i]);
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker([this, n](const ob::State* state) {
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    return !collisions_.armInCollision(Eigen::Map<const Eigen::VectorXd>(values, n));
+  });
+  ob::ScopedState<ob::RealVectorStateSpace> from(space), to(space);
+  for (int i = 0; i < n; ++i) {
+    from[i] = start[i];
+    to[i] = goal[i];
+  }
+  setup.setStartAndGoalStates(from, to);
+  if (!solve(setup, settings_, result)) return result;
+  for (const auto* state : setup.getSolutionPath().getStates()) {
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    result.waypoints.emplace_back(Eigen::Map<const Eigen::VectorXd>(values, n));
+  }
+  return result;
+}
+
+BasePath MotionPlanner::planBase(const BasePose& goal, const BaseBounds& limits) {
+  BasePath result;
+  const BasePose start = kinematics_.base();
+  auto check = [&](const BasePose& pose) {
+    kinematics_.setBase(pose);
+    return !collisions_.inCollision();
+  };
+  if (!check(goal)) {
+    result.status = PlanStatus::GoalInCollision;
+    result.detail = contactText(collisions_);
+    kinematics_.setBase(start);
+    return result;
+  }
+  if (!check(start)) {
+    result.status = PlanStatus::StartInCollision;
+    result.detail = contactText(collisions_);
+    return result;
+  }
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, limits.min_x);
+  bounds.setHigh(0, limits.max_x);
+  bounds.setLow(1, limits.min_y);
+  bounds.setHigh(1, limits.max_y);
+  space->setBounds(bounds);
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker([&](const ob::State* state) {
+    const auto* se2 = state->as<ob::SE2StateSpace::StateType>();
+    return check({se2->getX(), se2->getY(), se2->getYaw()});
+  });
+  ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
+  from->setXY(start.x, start.y);
+  from->setYaw(start.yaw);
+  to->setXY(goal.x, goal.y);
+  to->setYaw(goal.yaw);
+  setup.setStartAndGoalStates(from, to);
+  const bool solved = solve(setup, settings_, result);
+  kinematics_.setBase(start);
+  if (!solved) return result;
+  for (const auto* state : setup.getSolutionPath().getStates()) {
+    const auto* se2 = state->as<ob::SE2StateSpace::StateType>();
+    result.waypoints.push_back({se2->getX(), se2->getY(), se2->getYaw()});
+  }
+  return result;
+}
+
+}  // namespace grab_tamp::motion

@@ -1,0 +1,79 @@
+#include "grab_tamp/motion/motion_settings.h"
+
+#include <algorithm>
+
+#include "grab_tamp/core/text.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+using core::FieldReader;
+using core::numberInRange;
+using core::readSection;
+
+std::vector<double> numbers(const FieldReader& reader, const std::string& key, size_t count) {
+  std::vector<double> values;
+  const auto& list = reader.array(key, true);
+  for (const auto& value : list)
+    if (value.is_number()) values.push_back(value.get<double>());
+  if (values.size() != list.size() || values.size() != count)
+    reader.diagnostics().add(core::childPath(reader.path(), key),
+                             "must be a list of " + std::to_string(count) + " numbers, one per arm joint");
+  return values;
+}
+
+}  // namespace
+
+const std::vector<std::string>& knownPlanners() {
+  static const std::vector<std::string> kPlanners{"RRTConnect", "RRT", "PRM", "KPIECE1", "BKPIECE1", "LBKPIECE1"};
+  return kPlanners;
+}
+
+MotionSettings MotionSettings::fromDocument(const core::Json& document, const std::string& source) {
+  core::Diagnostics diagnostics(source);
+  FieldReader root(document, "", diagnostics);
+  if (!root.isObject()) diagnostics.add("", "must be a map");
+  diagnostics.throwIfAny();
+  root.rejectUnknownKeys({"robot", "ik", "planning", "limits"});
+  MotionSettings s;
+  readSection(root, "robot", {"root_body", "arm_joints", "base_joints", "hand_site", "rest_posture"}, [&](const FieldReader& r) {
+    s.robot.root_body = r.requiredString("root_body");
+    s.robot.arm_joints = r.stringList("arm_joints", true);
+    s.robot.base_joints = r.stringList("base_joints", true);
+    if (s.robot.base_joints.size() != 3)
+      diagnostics.add("robot.base_joints", "must name the x, y and yaw joints of the base");
+    s.robot.hand_site = r.requiredString("hand_site");
+    s.robot.rest_posture = numbers(r, "rest_posture", s.robot.arm_joints.size());
+  });
+  readSection(root, "ik", {"max_iterations", "damping", "position_tolerance", "orientation_tolerance", "restarts", "posture_weight"},
+              [&](const FieldReader& r) {
+                s.ik.max_iterations = static_cast<int>(numberInRange(r, "max_iterations", 1, 100000));
+                s.ik.damping = numberInRange(r, "damping", 1e-6, 10);
+                s.ik.position_tolerance = numberInRange(r, "position_tolerance", 1e-6, 0.1);
+                s.ik.orientation_tolerance = numberInRange(r, "orientation_tolerance", 1e-6, 1);
+                s.ik.restarts = static_cast<int>(numberInRange(r, "restarts", 0, 1000));
+                s.ik.posture_weight = numberInRange(r, "posture_weight", 0, 1);
+              });
+  readSection(root, "planning", {"planner", "timeout", "resolution", "simplify", "collision_margin"}, [&](const FieldReader& r) {
+    s.planning.planner = r.requiredString("planner");
+    const auto& known = knownPlanners();
+    if (std::find(known.begin(), known.end(), s.planning.planner) == known.end())
+      diagnostics.add("planning.planner", "unknown planner '" + s.planning.planner + "' (expected " + core::joined(known) + ")");
+    s.planning.timeout = numberInRange(r, "timeout", 1e-3, 600);
+    s.planning.resolution = numberInRange(r, "resolution", 1e-4, 0.5);
+    s.planning.simplify = r.optionalBool("simplify", true);
+    s.planning.collision_margin = numberInRange(r, "collision_margin", 0, 0.1);
+  });
+  readSection(root, "limits", {"max_velocity", "max_acceleration", "base_velocity", "base_acceleration"}, [&](const FieldReader& r) {
+    s.limits.max_velocity = numberInRange(r, "max_velocity", 1e-3, 100);
+    s.limits.max_acceleration = numberInRange(r, "max_acceleration", 1e-3, 1000);
+    s.limits.base_velocity = numberInRange(r, "base_velocity", 1e-3, 100);
+    s.limits.base_acceleration = numberInRange(r, "base_acceleration", 1e-3, 1000);
+  });
+  diagnostics.throwIfAny();
+  return s;
+}
+
+MotionSettings MotionSettings::load(const std::string& path) { return fromDocument(core::loadDocument(path), path); }
+
+}  // namespace grab_tamp::motion

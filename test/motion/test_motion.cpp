@@ -1,0 +1,225 @@
+// Motion on the real Kitchen model: MuJoCo kinematics and IK, the FCL
+// collision world mirrored from it, OMPL planning, time parameterization.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "grab_tamp/motion/motion_error.h"
+#include "grab_tamp/motion/motion_planner.h"
+#include "grab_tamp/motion/trajectory.h"
+#include "grab_tamp/sim/sim_world.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+const BasePose kAtCounter{0.45, -0.3, 0.0};  // facing the counter, clear of drawer D1's front
+
+class KitchenMotion : public ::testing::Test {
+ protected:
+  KitchenMotion()
+      : settings(MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml")),
+        world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 1),
+        kinematics(world.model(), settings.robot) {
+    kinematics.setWorldState(world.data()->qpos);
+    kinematics.setBase(kAtCounter);
+    collisions = std::make_unique<CollisionWorld>(kinematics, settings.planning.collision_margin);
+    collisions->refreshWorld();
+  }
+
+  Eigen::VectorXd randomFreeConfiguration(std::mt19937& rng) {
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (;;) {
+      Eigen::VectorXd q(kinematics.armDofs());
+      for (int i = 0; i < q.size(); ++i)
+        q[i] = kinematics.lowerLimits()[i] + unit(rng) * (kinematics.upperLimits()[i] - kinematics.lowerLimits()[i]);
+      if (!collisions->armInCollision(q)) return q;
+    }
+  }
+
+  // Every configuration along the path, 1 cm of joint motion apart, is free.
+  bool pathIsFree(const std::vector<Eigen::VectorXd>& path) {
+    for (size_t i = 1; i < path.size(); ++i) {
+      const int steps = std::max(1, static_cast<int>((path[i] - path[i - 1]).cwiseAbs().maxCoeff() / 0.01));
+      for (int k = 0; k <= steps; ++k)
+        if (collisions->armInCollision(path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / steps))) return false;
+    }
+    return true;
+  }
+
+  MotionSettings settings;
+  sim::SimWorld world;
+  KinematicModel kinematics;
+  std::unique_ptr<CollisionWorld> collisions;
+};
+
+TEST_F(KitchenMotion, ForwardKinematicsFollowsTheSimulator) {
+  // The simulator's own hand site, with the arm and base set there too.
+  std::mt19937 rng(4);
+  const Eigen::VectorXd q = randomFreeConfiguration(rng);
+  const Eigen::Isometry3d hand = kinematics.handPose(q);
+  mjData* data = world.data();
+  mju_copy(data->qpos, kinematics.data()->qpos, world.model()->nq);
+  mj_kinematics(world.model(), data);
+  const int site = mj_name2id(world.model(), mjOBJ_SITE, "grasp_site");
+  EXPECT_NEAR((hand.translation() - Eigen::Map<const Eigen::Vector3d>(data->site_xpos + 3 * site)).norm(), 0.0, 1e-9);
+}
+
+TEST_F(KitchenMotion, IkRoundTripsRandomReachablePoses) {
+  std::mt19937 rng(7);
+  int solved = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Isometry3d target = kinematics.handPose(randomFreeConfiguration(rng));
+    const auto q = kinematics.solveIk(target, kinematics.restPosture(), settings.ik, rng);
+    if (!q) continue;
+    ++solved;
+    const Eigen::Isometry3d reached = kinematics.handPose(*q);
+    EXPECT_LT((reached.translation() - target.translation()).norm(), settings.ik.position_tolerance);
+    EXPECT_LT(Eigen::AngleAxisd(reached.linear() * target.linear().transpose()).angle(), settings.ik.orientation_tolerance);
+    EXPECT_TRUE(((*q).array() >= kinematics.lowerLimits().array() - 1e-9).all());
+    EXPECT_TRUE(((*q).array() <= kinematics.upperLimits().array() + 1e-9).all());
+  }
+  EXPECT_GE(solved, 18) << "IK found too few of 20 poses the arm can reach";
+}
+
+TEST_F(KitchenMotion, IkReportsAnUnreachablePose) {
+  std::mt19937 rng(1);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Eigen::Vector3d(3.0, 0.0, 1.0);  // 2.5 m beyond the shoulder
+  EXPECT_FALSE(kinematics.solveIk(far, kinematics.restPosture(), settings.ik, rng));
+}
+
+TEST_F(KitchenMotion, TheCollisionWorldSeesTheCounterAndTheRobotItself) {
+  EXPECT_FALSE(collisions->armInCollision(kinematics.restPosture()));
+  Eigen::VectorXd into_counter = Eigen::VectorXd::Zero(7);  // the arm straight ahead at shoulder height (0.88 m)
+  ASSERT_TRUE(collisions->armInCollision(into_counter));
+  const auto [robot, world_geom] = collisions->firstContact();
+  EXPECT_FALSE(robot.empty());
+  EXPECT_TRUE(world_geom == "countertop" || world_geom.find('/') != std::string::npos)  // or an object's part on it
+      << world_geom;
+  kinematics.setBase({-1.5, 0.0, 0.0});  // out in the open
+  collisions->refreshWorld();
+  EXPECT_FALSE(collisions->armInCollision(into_counter));
+  Eigen::VectorXd folded = Eigen::VectorXd::Zero(7);
+  folded[0] = 2.9;  // the arm swung all the way round, into the torso and head
+  folded[1] = -1.0;
+  EXPECT_TRUE(collisions->armInCollision(folded));
+}
+
+TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
+  kinematics.setBase({-1.5, 0.0, 0.0});
+  collisions->refreshWorld();
+  const Eigen::VectorXd q = kinematics.restPosture();
+  kinematics.setArm(q);
+  // Hold the cup where the hand is: move the mirror's cup there first.
+  const int cup = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
+  const int address = world.model()->jnt_qposadr[world.model()->body_jntadr[cup]];
+  const Eigen::Isometry3d hand = kinematics.handPose(q);
+  for (int i = 0; i < 3; ++i) kinematics.data()->qpos[address + i] = hand.translation()[i];
+  collisions->refreshWorld();
+  collisions->attach("cup_a");
+  EXPECT_EQ(collisions->held(), "cup_a");
+  EXPECT_FALSE(collisions->armInCollision(q)) << "the held cup collides with the hand holding it";
+  kinematics.setBase({0.45, -0.69, 0.0});  // the held cup now swings through the counter's objects
+  collisions->refreshWorld();
+  Eigen::VectorXd reach = q;
+  reach[1] = -0.2;
+  reach[3] = 0.9;
+  const bool held_cup_hits = collisions->armInCollision(reach);
+  collisions->detach();
+  EXPECT_TRUE(held_cup_hits || collisions->armInCollision(reach));
+  EXPECT_TRUE(collisions->held().empty());
+}
+
+TEST_F(KitchenMotion, PlansAroundTheCounterAndItsObjects) {
+  std::mt19937 rng(11);
+  Eigen::Isometry3d above_cup = Eigen::Isometry3d::Identity();
+  above_cup.translation() = Eigen::Vector3d(0.95, -0.45, 1.15);  // over the mug, 10 cm above its rim
+  const auto goal = kinematics.solveIk(above_cup, kinematics.restPosture(), settings.ik, rng, true);
+  ASSERT_TRUE(goal);
+  ASSERT_FALSE(collisions->armInCollision(*goal));
+  MotionPlanner planner(kinematics, *collisions, settings.planning);
+  const JointPath path = planner.planArm(kinematics.restPosture(), *goal);
+  ASSERT_EQ(path.status, PlanStatus::Solved) << path.detail;
+  EXPECT_TRUE(path.waypoints.front().isApprox(kinematics.restPosture(), 1e-6));
+  EXPECT_TRUE(path.waypoints.back().isApprox(*goal, 1e-6));
+  EXPECT_TRUE(pathIsFree(path.waypoints));
+}
+
+TEST_F(KitchenMotion, AStartOrGoalInCollisionIsNamed) {
+  MotionPlanner planner(kinematics, *collisions, settings.planning);
+  const JointPath path = planner.planArm(kinematics.restPosture(), Eigen::VectorXd::Zero(7));
+  EXPECT_EQ(path.status, PlanStatus::GoalInCollision);
+  EXPECT_NE(path.detail.find(" touches "), std::string::npos) << path.detail;
+  EXPECT_EQ(planner.planArm(Eigen::VectorXd::Zero(7), kinematics.restPosture()).status, PlanStatus::StartInCollision);
+}
+
+TEST_F(KitchenMotion, TheBasePlansInSe2AroundTheCounter) {
+  kinematics.setBase({-0.5, 0.0, 0.0});
+  kinematics.setArm(kinematics.restPosture());
+  collisions->refreshWorld();
+  MotionPlanner planner(kinematics, *collisions, settings.planning);
+  const BasePath path = planner.planBase({0.45, 0.9, 1.57}, BaseBounds{-2, 2, -2, 2.5});
+  ASSERT_EQ(path.status, PlanStatus::Solved) << path.detail;
+  EXPECT_NEAR(path.waypoints.back().x, 0.45, 1e-6);
+  EXPECT_NEAR(path.waypoints.back().yaw, 1.57, 1e-6);
+  EXPECT_EQ(planner.planBase({1.2, 0.0, 0.0}, BaseBounds{}).status, PlanStatus::GoalInCollision);  // inside the counter
+}
+
+TEST(TimeParameterization, StaysWithinTheLimitsAndStopsAtEveryWaypoint) {
+  const std::vector<Eigen::VectorXd> waypoints{Eigen::Vector2d(0, 0), Eigen::Vector2d(1.0, -0.5), Eigen::Vector2d(1.05, 0.2)};
+  const double v = 1.0, a = 2.0, step = 0.005;
+  const auto points = timeParameterize(waypoints, v, a, step);
+  ASSERT_GT(points.size(), 10u);
+  EXPECT_TRUE(points.front().positions.isApprox(waypoints.front()));
+  EXPECT_TRUE(points.back().positions.isApprox(waypoints.back()));
+  EXPECT_NEAR(points.back().time, restToRestDuration(1.0, v, a) + restToRestDuration(0.7, v, a), 1e-9);
+  std::vector<double> speeds;
+  for (size_t i = 1; i < points.size(); ++i) {
+    const double dt = points[i].time - points[i - 1].time;
+    ASSERT_GT(dt, 0.0);
+    const double speed = (points[i].positions - points[i - 1].positions).cwiseAbs().maxCoeff() / dt;
+    EXPECT_LE(speed, v * 1.02) << "at t = " << points[i].time;
+    speeds.push_back(speed);
+  }
+  for (size_t i = 1; i < speeds.size(); ++i) {
+    const double dt = points[i + 1].time - points[i].time;
+    if (dt > 0.5 * step) EXPECT_LE(std::abs(speeds[i] - speeds[i - 1]) / dt, a * 1.5) << "at t = " << points[i].time;
+  }
+  EXPECT_THROW(timeParameterize(waypoints, 0, a, step), MotionError);
+}
+
+TEST(TimeParameterization, ShortMovesAreTriangular) {
+  EXPECT_NEAR(restToRestDuration(0.1, 1.0, 2.0), 2 * std::sqrt(0.1 / 2.0), 1e-12);
+  EXPECT_NEAR(restToRestDuration(2.0, 1.0, 2.0), 2.0 + 0.5, 1e-12);
+}
+
+TEST(MotionSettings, BadFilesNameTheFieldAndProblem) {
+  auto document = core::loadDocument(GRAB_TAMP_CONFIG_DIR "/motion.yaml");
+  document["planning"]["planner"] = "FMT";
+  document["robot"]["rest_posture"] = {0.0, 1.0};
+  document["limits"]["max_velocity"] = -1;
+  try {
+    MotionSettings::fromDocument(document, "motion.yaml");
+    FAIL() << "accepted a broken file";
+  } catch (const core::InputError& error) {
+    const std::string message = error.what();
+    for (const char* expected : {"planning.planner: unknown planner 'FMT'", "robot.rest_posture: must be a list of 7 numbers",
+                                 "limits.max_velocity: must be in"})
+      EXPECT_NE(message.find(expected), std::string::npos) << expected << " in\n" << message;
+  }
+}
+
+TEST(KinematicModel, AModelWithoutTheArmIsAClearError) {
+  auto settings = MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml");
+  settings.robot.arm_joints[2] = "elbow_twist";
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 1);
+  try {
+    KinematicModel kinematics(world.model(), settings.robot);
+    FAIL();
+  } catch (const MotionError& error) {
+    EXPECT_NE(std::string(error.what()).find("no joint 'elbow_twist'"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace grab_tamp::motion
