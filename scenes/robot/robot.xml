@@ -10,10 +10,10 @@
     <joint name="base_y" type="slide" axis="0 1 0" damping="200" range="-5 5"/>
     <joint name="base_yaw" type="hinge" axis="0 0 1" damping="100" range="-3.1416 3.1416"/>
     <geom contype="2" conaffinity="1" name="base_body" type="box" size="0.25 0.22 0.12" pos="0 0 0.14" mass="60" rgba="0.85 0.85 0.88 1"/>
-    <geom contype="2" conaffinity="1" name="wheel_fl" type="cylinder" size="0.05 0.02" pos="0.18 0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
-    <geom contype="2" conaffinity="1" name="wheel_fr" type="cylinder" size="0.05 0.02" pos="0.18 -0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
-    <geom contype="2" conaffinity="1" name="wheel_bl" type="cylinder" size="0.05 0.02" pos="-0.18 0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
-    <geom contype="2" conaffinity="1" name="wheel_br" type="cylinder" size="0.05 0.02" pos="-0.18 -0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
+    <geom contype="0" conaffinity="0" name="wheel_fl" type="cylinder" size="0.05 0.02" pos="0.18 0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
+    <geom contype="0" conaffinity="0" name="wheel_fr" type="cylinder" size="0.05 0.02" pos="0.18 -0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
+    <geom contype="0" conaffinity="0" name="wheel_bl" type="cylinder" size="0.05 0.02" pos="-0.18 0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
+    <geom contype="0" conaffinity="0" name="wheel_br" type="cylinder" size="0.05 0.02" pos="-0.18 -0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
     <body name="torso" pos="0 0 0.26">
       <geom contype="2" conaffinity="1" name="torso_column" type="cylinder" size="0.09 0.4" pos="0 0 0.4" mass="15" rgba="0.85 0.85 0.88 1"/>
       <body name="head" pos="0 0 0.86">

@@ -64,6 +64,18 @@ TEST(RobotModel, HoldsItsPostureUnderPositionControl) {
   for (int i = 0; i < model->nq; ++i) EXPECT_TRUE(std::isfinite(data->qpos[i]));
 }
 
+TEST(RobotModel, TheBaseDrivesToItsTargets) {
+  // The base rides on its slide and hinge joints; its wheels are visual, so
+  // no floor friction holds it back.
+  const ModelPtr model = robotScene();
+  DataPtr data(mj_makeData(model.get()));
+  const std::vector<std::pair<std::string, double>> targets{{"base_x", 0.5}, {"base_y", -0.3}, {"base_yaw", 0.4}};
+  for (const auto& [name, target] : targets) data->ctrl[requireId(model.get(), mjOBJ_ACTUATOR, name)] = target;
+  for (int step = 0; step < 3000; ++step) mj_step(model.get(), data.get());  // 6 s
+  for (const auto& [name, target] : targets)
+    EXPECT_NEAR(data->qpos[model->jnt_qposadr[requireId(model.get(), mjOBJ_JOINT, name)]], target, 0.02) << name;
+}
+
 TEST(MujocoModel, MalformedModelsAndMissingNamesAreErrorsNotExits) {
   try {
     loadModelFromFiles({{"scene.xml", "<mujoco><worldbody><geom type='sphere' size='oops'/></worldbody></mujoco>"}},
