@@ -18,9 +18,11 @@ ik:
 planning:
   planner: RRTConnect         # RRTConnect | RRT | PRM | KPIECE1 | BKPIECE1 | LBKPIECE1
   timeout: 1.0                # seconds per motion
-  resolution: 0.01            # validity checking, as a fraction of the state space's extent
+  resolution: 0.01            # validity checking while planning, a fraction of the state space's extent
+  path_check_step: 0.01       # a solution is then checked every 0.01 rad (7 mm at the hand, under the
+                              # margin) and replanned at half the resolution if it clips anything
   simplify: true              # shortcutting and smoothing of the solution
-  collision_margin: 0.005     # robot geoms are inflated by this much
+  collision_margin: 0.01      # robot geoms are inflated by this much, more than a check step moves them
 
 limits:
   max_velocity: 1.0           # rad/s per arm joint

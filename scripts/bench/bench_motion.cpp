@@ -10,6 +10,8 @@
 #include <random>
 #include <vector>
 
+#include <ompl/util/RandomNumbers.h>
+
 #include "grab_tamp/motion/motion_planner.h"
 #include "grab_tamp/sim/sim_world.h"
 
@@ -27,6 +29,7 @@ double quantile(std::vector<double> values, double q) {
 }  // namespace
 
 int main() {
+  ompl::RNG::setSeed(2026);  // the planners' sampling, for figures that repeat
   const auto settings = motion::MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml");
   sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 1);
   motion::KinematicModel kinematics(world.model(), settings.robot);

@@ -36,12 +36,18 @@ class KitchenMotion : public ::testing::Test {
     }
   }
 
-  // Every configuration along the path, 1 cm of joint motion apart, is free.
+  // Every configuration along the path, 0.005 rad of joint motion apart, is
+  // free of the true (uninflated) geometry.
   bool pathIsFree(const std::vector<Eigen::VectorXd>& path) {
+    CollisionWorld exact(kinematics, 0.0);
+    exact.refreshWorld();
     for (size_t i = 1; i < path.size(); ++i) {
-      const int steps = std::max(1, static_cast<int>((path[i] - path[i - 1]).cwiseAbs().maxCoeff() / 0.01));
+      const int steps = std::max(1, static_cast<int>((path[i] - path[i - 1]).cwiseAbs().maxCoeff() / 0.005));
       for (int k = 0; k <= steps; ++k)
-        if (collisions->armInCollision(path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / steps))) return false;
+        if (exact.armInCollision(path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / steps))) {
+          ADD_FAILURE() << "segment " << i << ": " << exact.firstContact().first << " touches " << exact.firstContact().second;
+          return false;
+        }
     }
     return true;
   }

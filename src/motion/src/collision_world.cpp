@@ -94,14 +94,16 @@ CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
   }
   for (const auto& part : world_) world_manager_->registerObject(part.object.get());
   world_manager_->setup();
-  // Self-collision pairs: not one body, not parent and child, not touching at rest.
+  // Self-collision pairs: not one body, not parent and child, not siblings, not touching at rest.
   const Eigen::VectorXd arm = kinematics_.arm();
   kinematics_.setArm(kinematics_.restPosture());
   placeRobot();
   for (size_t a = 0; a < robot_.size(); ++a)
     for (size_t b = a + 1; b < robot_.size(); ++b) {
       const int ba = robot_[a].body, bb = robot_[b].body;
-      if (ba == bb || m->body_parentid[ba] == bb || m->body_parentid[bb] == ba) continue;
+      const bool related = ba == bb || m->body_parentid[ba] == bb || m->body_parentid[bb] == ba ||
+                           m->body_parentid[ba] == m->body_parentid[bb];  // siblings: the two fingers
+      if (related) continue;
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
       if (fcl::collide(robot_[a].object.get(), robot_[b].object.get(), request, result) == 0) self_pairs_.emplace_back(a, b);

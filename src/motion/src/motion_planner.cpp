@@ -12,6 +12,7 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "grab_tamp/motion/motion_error.h"
 
@@ -30,6 +31,8 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   if (name == "LBKPIECE1") return std::make_shared<og::LBKPIECE1>(space);
   throw MotionError("unknown planner '" + name + "'");
 }
+
+constexpr int kRefinements = 3;  // replans at ever finer resolution when a solution clips an obstacle
 
 std::string contactText(CollisionWorld& collisions) {
   const auto [a, b] = collisions.firstContact();
@@ -65,7 +68,33 @@ const char* toString(PlanStatus status) {
 MotionPlanner::MotionPlanner(KinematicModel& kinematics, CollisionWorld& collisions, PlanningSettings settings)
     : kinematics_(kinematics), collisions_(collisions), settings_(std::move(settings)) {}
 
+bool MotionPlanner::denselyFree(const std::vector<Eigen::VectorXd>& path) {
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::VectorXd delta = path[i] - path[i - 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / settings_.path_check_step)));
+    for (int k = 1; k < steps; ++k)
+      if (collisions_.armInCollision(path[i - 1] + delta * (static_cast<double>(k) / steps))) return false;
+  }
+  return true;
+}
+
 JointPath MotionPlanner::planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal) {
+  PlanningSettings settings = settings_;
+  JointPath result;
+  double seconds = 0;
+  for (int attempt = 0; attempt <= kRefinements; ++attempt, settings.resolution /= 2) {
+    result = planArmOnce(start, goal, settings);
+    seconds += result.planning_seconds;
+    if (result.status != PlanStatus::Solved || denselyFree(result.waypoints)) break;
+    result.status = PlanStatus::Timeout;
+    result.detail = "every solution clipped an obstacle between its checked states";
+  }
+  result.planning_seconds = seconds;
+  return result;
+}
+
+JointPath MotionPlanner::planArmOnce(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                     const PlanningSettings& settings) {
   JointPath result;
   const int n = kinematics_.armDofs();
   if (collisions_.armInCollision(start)) {
@@ -96,7 +125,7 @@ JointPath MotionPlanner::planArm(const Eigen::VectorXd& start, const Eigen::Vect
     to[i] = goal[i];
   }
   setup.setStartAndGoalStates(from, to);
-  if (!solve(setup, settings_, result)) return result;
+  if (!solve(setup, settings, result)) return result;
   for (const auto* state : setup.getSolutionPath().getStates()) {
     const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
     result.waypoints.emplace_back(Eigen::Map<const Eigen::VectorXd>(values, n));

@@ -3,7 +3,8 @@
 // box, cylinder, capsule, sphere or mesh BVH at its pose in the kinematic
 // model's mirror. The robot's geoms (below robot.root_body, inflated by a
 // margin) are checked against the world's and against each other, except
-// pairs in one body, in adjacent bodies, or touching at the rest posture.
+// pairs in one body, in adjacent or sibling bodies, or touching at the rest
+// posture.
 // A held object moves with the hand and is checked against the world.
 #include <fcl/fcl.h>
 

@@ -38,12 +38,17 @@ class MotionPlanner {
  public:
   MotionPlanner(KinematicModel& kinematics, CollisionWorld& collisions, PlanningSettings settings);
 
-  // From `start` to `goal` with the base where the mirror has it.
+  // From `start` to `goal` with the base where the mirror has it. The
+  // solution is checked every planning.path_check_step; one that clips an
+  // obstacle between the planner's checks is replanned at a finer resolution.
   JointPath planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal);
   // From the mirror's base pose to `goal`, the arm as the mirror has it.
   BasePath planBase(const BasePose& goal, const BaseBounds& bounds);
 
  private:
+  JointPath planArmOnce(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanningSettings& settings);
+  bool denselyFree(const std::vector<Eigen::VectorXd>& path);
+
   KinematicModel& kinematics_;
   CollisionWorld& collisions_;
   PlanningSettings settings_;

@@ -25,6 +25,7 @@ struct IkSettings {
 struct PlanningSettings {
   std::string planner = "RRTConnect";
   double timeout = 1.0, resolution = 0.01;
+  double path_check_step = 0.01;  // radians of the fastest joint between checks of a solution
   bool simplify = true;
   double collision_margin = 0.005;
 };
