@@ -114,3 +114,9 @@ catkin_add_gtest(test_motion motion/test_motion.cpp)
 target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_motion PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                            GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+catkin_add_gtest(test_manipulation motion/test_manipulation.cpp)
+target_link_libraries(test_manipulation grab_tamp_motion grab_tamp_perception grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_manipulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_manipulation PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+                           GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -48,12 +48,12 @@
                     <geom contype="2" conaffinity="1" name="gripper_palm" type="box" size="0.02 0.05 0.025" pos="0.02 0 0" mass="0.4" rgba="0.2 0.2 0.2 1"/>
                     <site name="grasp_site" pos="0.1 0 0" size="0.005"/>
                     <body name="finger_left" pos="0.045 0 0">
-                      <joint name="finger_left" type="slide" axis="0 1 0" damping="5" range="0 0.045"/>
+                      <joint name="finger_left" type="slide" axis="0 1 0" damping="5" range="0 0.055"/>
                       <geom contype="2" conaffinity="1" name="finger_left_pad" type="box" size="0.035 0.006 0.012" pos="0.035 0.006 0" mass="0.05"
                             friction="1.5 0.02 0.001" rgba="0.15 0.15 0.15 1"/>
                     </body>
                     <body name="finger_right" pos="0.045 0 0">
-                      <joint name="finger_right" type="slide" axis="0 -1 0" damping="5" range="0 0.045"/>
+                      <joint name="finger_right" type="slide" axis="0 -1 0" damping="5" range="0 0.055"/>
                       <geom contype="2" conaffinity="1" name="finger_right_pad" type="box" size="0.035 0.006 0.012" pos="0.035 -0.006 0" mass="0.05"
                             friction="1.5 0.02 0.001" rgba="0.15 0.15 0.15 1"/>
                     </body>

@@ -13,6 +13,6 @@
   <position name="arm_5" joint="arm_5" kp="50" ctrlrange="-2.9 2.9" forcerange="-15 15"/>
   <position name="arm_6" joint="arm_6" kp="50" ctrlrange="-2.0 2.0" forcerange="-15 15"/>
   <position name="arm_7" joint="arm_7" kp="50" ctrlrange="-2.9 2.9" forcerange="-15 15"/>
-  <position name="finger_left" joint="finger_left" kp="300" ctrlrange="0 0.045" forcerange="-40 40"/>
-  <position name="finger_right" joint="finger_right" kp="300" ctrlrange="0 0.045" forcerange="-40 40"/>
+  <position name="finger_left" joint="finger_left" kp="300" ctrlrange="0 0.055" forcerange="-40 40"/>
+  <position name="finger_right" joint="finger_right" kp="300" ctrlrange="0 0.055" forcerange="-40 40"/>
 </mujocoinclude>

@@ -15,6 +15,7 @@ endif()
 # Perception accuracy and speed: a plain program printing Markdown tables.
 add_executable(bench_perception bench_perception.cpp)
 target_link_libraries(bench_perception PRIVATE grab_tamp_perception grab_tamp_sim)
+target_include_directories(bench_perception PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_compile_definitions(bench_perception PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                            GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")
 # Arm planning: time and success over random reachable targets.

@@ -17,6 +17,7 @@
 #include "grab_tamp/perception/observation.h"
 #include "grab_tamp/sim/scene.h"
 #include "grab_tamp/sim/sim_world.h"
+#include "perception/sim_sensor_frames.h"
 
 namespace {
 
@@ -26,25 +27,6 @@ struct Options {
   double depth_noise = 0.001;
   unsigned seed = 1;
 };
-
-perception::SensorFrame sensorFrame(const sim::SimWorld& world, const std::string& camera,
-                                    const sim::CameraImages& images) {
-  perception::SensorFrame frame;
-  frame.view = camera;
-  const auto& k = images.intrinsics;
-  frame.camera = {k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  const sim::Pose pose = world.opticalFrame(camera);
-  frame.world_from_camera = Eigen::Translation3d(pose.position[0], pose.position[1], pose.position[2]) *
-                            Eigen::Quaterniond(pose.quaternion[0], pose.quaternion[1], pose.quaternion[2], pose.quaternion[3]);
-  frame.rgb = cv::Mat(k.height, k.width, CV_8UC3, const_cast<uint8_t*>(images.rgb.data())).clone();
-  frame.depth = cv::Mat(k.height, k.width, CV_32FC1, const_cast<float*>(images.depth.data())).clone();
-  frame.instances = cv::Mat(k.height, k.width, CV_32SC1, world.instanceImage(images).data()).clone();
-  for (const auto& object : world.variant().objects) {
-    const auto tip = object.size.find("tip_size");
-    frame.instance_info.push_back({object.category, object.tip, tip == object.size.end() ? 0.0 : tip->second});
-  }
-  return frame;
-}
 
 // True sizes of an object, by shape; absent where the shape has no such quantity.
 struct Truth {
@@ -118,12 +100,11 @@ int main(int argc, char** argv) {
         if (std::find(vocabulary.begin(), vocabulary.end(), object.category) == vocabulary.end())
           vocabulary.push_back(object.category);
       std::vector<bool> seen(world.variant().objects.size(), false);
-      auto views = world.renderViews();
-      for (size_t v = 0; v < views.size(); ++v) {
-        sim::addDepthNoise(views[v], options.depth_noise, noise);
-        frames.push_back(sensorFrame(world, world.domain().cameras[v], views[v]));
+      frames = test::sensorFrames(world, options.depth_noise, noise);
+      for (const auto& frame : frames) {
         std::map<int, int> pixels;
-        for (int id : world.instanceImage(views[v])) if (id >= 0) ++pixels[id];
+        for (auto id = frame.instances.begin<int>(); id != frame.instances.end<int>(); ++id)
+          if (*id >= 0) ++pixels[*id];
         for (const auto& [id, count] : pixels) if (count >= settings.min_mask_pixels) seen[id] = true;
       }
       perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, options.seed));

@@ -6,7 +6,9 @@ find_package(Eigen3 REQUIRED)
 
 add_library(grab_tamp_motion
   src/collision_world.cpp
+  src/grasp.cpp
   src/kinematic_model.cpp
+  src/manipulator.cpp
   src/motion_planner.cpp
   src/motion_settings.cpp
   src/trajectory.cpp

@@ -181,10 +181,35 @@ bool CollisionWorld::collides(std::pair<int, int>* contact) {
   return false;
 }
 
+int CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents) {
+  const mjModel* m = kinematics_.model();
+  const mjData* d = kinematics_.data();
+  restoreIgnored();
+  std::vector<int> bodies;
+  for (int body = 1; body < m->nbody; ++body) {
+    const bool free = m->body_jntnum[body] == 1 && m->jnt_type[m->body_jntadr[body]] == mjJNT_FREE;
+    const Eigen::Vector3d offset = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - centre;
+    if (free && (offset.cwiseAbs().array() <= half_extents.array()).all()) bodies.push_back(body);
+  }
+  for (size_t i = 0; i < world_.size(); ++i)
+    if (std::find(bodies.begin(), bodies.end(), world_[i].body) != bodies.end()) {
+      ignored_parts_.push_back(i);
+      world_manager_->unregisterObject(world_[i].object.get());
+    }
+  world_manager_->update();
+  return static_cast<int>(bodies.size());
+}
+
+void CollisionWorld::restoreIgnored() {
+  for (size_t index : ignored_parts_) world_manager_->registerObject(world_[index].object.get());
+  ignored_parts_.clear();
+}
+
 void CollisionWorld::attach(const std::string& object) {
   const mjModel* m = kinematics_.model();
   const int body = mj_name2id(m, mjOBJ_BODY, object.c_str());
   if (body < 0) throw MotionError("the model has no object '" + object + "' to attach");
+  restoreIgnored();
   kinematics_.forward();
   const mjData* d = kinematics_.data();
   auto pose = [&](const mjtNum* position, const mjtNum* rotation) {
@@ -210,6 +235,7 @@ void CollisionWorld::attach(const std::string& object) {
 }
 
 void CollisionWorld::detach() {
+  restoreIgnored();
   for (size_t index : held_parts_) world_manager_->registerObject(world_[index].object.get());
   held_body_ = -1;
   held_name_.clear();

@@ -33,13 +33,25 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
     for (size_t i = 0; i < variant_.objects.size() && !object.empty(); ++i)
       if (variant_.objects[i].id == object) object_of_geom_[geom] = static_cast<int>(i);
   }
+  const int torso = requireId(model(), mjOBJ_BODY, "torso");
+  for (int joint = 0; joint < model()->njnt; ++joint)
+    for (int body = model()->jnt_bodyid[joint]; body > 0; body = model()->body_parentid[body])
+      if (body == torso) {
+        arm_dofs_.push_back(model()->jnt_dofadr[joint]);
+        break;
+      }
   mj_forward(model(), data());
   step(kSettleSeconds);
 }
 
 void SimWorld::step(double seconds) {
   const int steps = static_cast<int>(std::ceil(seconds / model()->opt.timestep));
-  for (int i = 0; i < steps; ++i) mj_step(model(), data());
+  for (int i = 0; i < steps; ++i) {
+    // The arm's controller compensates gravity, as a real one does: the
+    // position actuators then track instead of sagging under the links' weight.
+    for (int dof : arm_dofs_) data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
+    mj_step(model(), data());
+  }
 }
 
 double SimWorld::jointPosition(const std::string& joint) const {

@@ -32,6 +32,11 @@ class CollisionWorld {
   // The geom names of the first colliding pair, for a reason; empty when free.
   std::pair<std::string, std::string> firstContact();
 
+  // Leaves out of the world the free objects whose origin lies in the box
+  // around `centre` (half extents, world axes): the object perception saw
+  // there, about to be grasped, which the fingers must reach around.
+  // attach() or detach() ends it. Returns how many objects it left out.
+  int ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents);
   // Treats the body `object` (a free object) as part of the hand from now on.
   void attach(const std::string& object);
   void detach();
@@ -45,6 +50,7 @@ class CollisionWorld {
   };
 
   void placeRobot();
+  void restoreIgnored();
   bool collides(std::pair<int, int>* contact);
 
   KinematicModel& kinematics_;
@@ -55,6 +61,7 @@ class CollisionWorld {
   std::vector<size_t> held_parts_;                     // indices into world_ of the held object's geoms
   std::vector<fcl::Transform3d> held_geom_offsets_;    // each of them in the held object's frame
   std::string held_name_;
+  std::vector<size_t> ignored_parts_;
   int held_body_ = -1, hand_body_ = -1;
   Eigen::Isometry3d hand_to_held_ = Eigen::Isometry3d::Identity();
 };

@@ -1,0 +1,106 @@
+// Manipulation in the simulated Kitchen: the objects are known only from
+// perception (the sim detector and the geometry on rendered depth), the
+// motions are planned by the motion library and executed by MuJoCo's
+// position actuators. Only the final check reads the simulator.
+#include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "grab_tamp/motion/manipulator.h"
+#include "grab_tamp/perception/observation.h"
+#include "perception/sim_sensor_frames.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+// Runs trajectories on a SimWorld: targets for the position actuators,
+// stepped in simulated time, then a short settle.
+class SimController : public Controller {
+ public:
+  explicit SimController(sim::SimWorld& world) : world_(world) {}
+
+  void followArm(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) override {
+    follow(joints, trajectory);
+  }
+  void followBase(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) override {
+    follow(joints, trajectory);
+  }
+  void open(double width) override {
+    world_.detach();
+    fingers(width);
+  }
+  std::string close(double width) override {
+    fingers(width);
+    const std::string object = world_.objectBetweenFingers();
+    if (!object.empty()) world_.attach(object);
+    return world_.held();
+  }
+  std::vector<double> worldState() override {
+    return {world_.data()->qpos, world_.data()->qpos + world_.model()->nq};
+  }
+
+ private:
+  void fingers(double width) {
+    world_.setJointTargets({"finger_left", "finger_right"}, {width / 2, width / 2});
+    world_.step(kFingerTime);
+  }
+
+  void follow(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) {
+    const double start = world_.data()->time;
+    for (const auto& point : trajectory) {
+      world_.setJointTargets(joints, {point.positions.data(), point.positions.data() + point.positions.size()});
+      while (world_.data()->time - start < point.time) world_.step(world_.model()->opt.timestep);
+    }
+    world_.step(kSettle);
+  }
+
+  static constexpr double kSettle = 0.4, kFingerTime = 0.5;
+  sim::SimWorld& world_;
+};
+
+core::ObjectEvidence observed(sim::SimWorld& world, const std::string& label) {
+  const auto settings = perception::PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 5));
+  std::mt19937 noise(5);
+  for (const auto& object : pipeline.observe(test::sensorFrames(world, 0.001, noise), {label}))
+    if (object.label == label) return object;
+  ADD_FAILURE() << "perception saw no " << label;
+  return {};
+}
+
+TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
+  ompl::RNG::setSeed(7);  // before the process's first planner: the same motions every run
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
+  const core::ObjectEvidence cup = observed(world, "cup");  // 8 cm: the fingers open to 9
+  ASSERT_TRUE(cup.extents.height);
+  SimController controller(world);
+  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  const Outcome picked = manipulator.pick(cup);
+  ASSERT_TRUE(picked) << toString(picked.failure) << ": " << picked.detail;
+  EXPECT_EQ(manipulator.held(), "cup_a");
+  // 9 cm along the counter, between where the cup stood and the mug.
+  const Eigen::Vector3d target(1.0, -0.6, cup.position[2] - cup.extents.height->value / 2);
+  const Outcome placed = manipulator.place(target);
+  ASSERT_TRUE(placed) << toString(placed.failure) << ": " << placed.detail;
+  world.step(1.0);
+  // The evaluator's view: the cup rests upright on the counter at the target.
+  const int body = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
+  const double* p = world.data()->xpos + 3 * body;
+  const double* z_axis_z = world.data()->xmat + 9 * body + 8;
+  EXPECT_NEAR(p[0], target.x(), 0.03);
+  EXPECT_NEAR(p[1], target.y(), 0.03);
+  EXPECT_GT(*z_axis_z, 0.98) << "the cup is not upright";
+  EXPECT_TRUE(world.held().empty());
+  const double* velocity = world.data()->cvel + 6 * body;
+  EXPECT_LT(std::hypot(velocity[3], std::hypot(velocity[4], velocity[5])), 0.01) << "the cup is still moving";
+}
+
+TEST(Manipulation, PlacingWithAnEmptyHandIsAPreconditionFailure) {
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
+  SimController controller(world);
+  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  const Outcome placed = manipulator.place(Eigen::Vector3d(1.2, -0.3, 0.92));
+  EXPECT_EQ(placed.failure, Failure::PreconditionNotMet);
+}
+
+}  // namespace
+}  // namespace grab_tamp::motion
