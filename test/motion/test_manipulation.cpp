@@ -94,12 +94,78 @@ TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
   EXPECT_LT(std::hypot(velocity[3], std::hypot(velocity[4], velocity[5])), 0.01) << "the cup is still moving";
 }
 
-TEST(Manipulation, PlacingWithAnEmptyHandIsAPreconditionFailure) {
-  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
-  SimController controller(world);
-  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
-  const Outcome placed = manipulator.place(Eigen::Vector3d(1.2, -0.3, 0.92));
-  EXPECT_EQ(placed.failure, Failure::PreconditionNotMet);
+// An object the detector might have reported, standing on the counter.
+core::ObjectEvidence phantomCup(double x, double y) {
+  core::ObjectEvidence cup;
+  cup.id = "cup_9";
+  cup.label = "cup";
+  cup.position = {x, y, 0.97};
+  cup.extents = {core::Quantity{0.08, 0.002}, core::Quantity{0.08, 0.002}, core::Quantity{0.1, 0.002}};
+  return cup;
+}
+
+class ManipulationFailures : public ::testing::Test {
+ protected:
+  ManipulationFailures()
+      : world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2), controller(world),
+        settings(MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml")) {}
+
+  sim::SimWorld world;
+  SimController controller;
+  MotionSettings settings;
+};
+
+TEST_F(ManipulationFailures, PlacingWithAnEmptyHandIsAPreconditionFailure) {
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  EXPECT_EQ(manipulator.place(Eigen::Vector3d(1.2, -0.3, 0.92)).failure, Failure::PreconditionNotMet);
+}
+
+TEST_F(ManipulationFailures, ClosingOnAnObjectThatIsNotThereLosesTheGrasp) {
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  const Outcome picked = manipulator.pick(phantomCup(1.0, -0.6));  // a free spot of the counter
+  EXPECT_EQ(picked.failure, Failure::GraspLost) << picked.detail;
+  EXPECT_TRUE(manipulator.held().empty());
+}
+
+TEST_F(ManipulationFailures, AnObjectOutOfReachIsAnIkFailure) {
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  const Outcome picked = manipulator.pick(phantomCup(1.45, 0.0));  // at the back of the counter, under the cabinets
+  EXPECT_EQ(picked.failure, Failure::IkFailure) << picked.detail;
+}
+
+TEST_F(ManipulationFailures, AGoalInsideTheCounterIsACollision) {
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  ASSERT_TRUE(manipulator.driveBase({0.45, -0.3, 0.0}));
+  const Outcome moved = manipulator.moveArmTo(Eigen::VectorXd::Zero(7));  // straight ahead at counter height
+  EXPECT_EQ(moved.failure, Failure::Collision);
+  EXPECT_NE(moved.detail.find("goal in collision"), std::string::npos) << moved.detail;
+}
+
+// A free arm configuration the straight joint-space line from `from` cannot reach.
+Eigen::VectorXd goalBehindAnObstacle(sim::SimWorld& world, const MotionSettings& settings, const Eigen::VectorXd& from) {
+  KinematicModel kinematics(world.model(), settings.robot);
+  kinematics.setWorldState(world.data()->qpos);
+  CollisionWorld collisions(kinematics, settings.planning.collision_margin);
+  collisions.refreshWorld();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (;;) {
+    Eigen::VectorXd q(from.size());
+    for (int i = 0; i < q.size(); ++i)
+      q[i] = kinematics.lowerLimits()[i] + unit(rng) * (kinematics.upperLimits()[i] - kinematics.lowerLimits()[i]);
+    if (collisions.armInCollision(q)) continue;
+    for (double t = 0.05; t < 1.0; t += 0.05)
+      if (collisions.armInCollision(from + t * (q - from))) return q;
+  }
+}
+
+TEST_F(ManipulationFailures, NoPathWithinTheTimeLimitIsAPlanningTimeout) {
+  settings.planning.timeout = 1e-4;
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  Eigen::VectorXd arm(7);
+  for (int i = 0; i < 7; ++i) arm[i] = world.jointPosition(settings.robot.arm_joints[i]);
+  const Outcome moved = manipulator.moveArmTo(goalBehindAnObstacle(world, settings, arm));
+  EXPECT_EQ(moved.failure, Failure::PlanningTimeout) << moved.detail;
 }
 
 }  // namespace
