@@ -34,10 +34,12 @@ struct Settings {
   bool needs_segmentation = false;
 };
 
-// The newest messages of one camera.
+// The newest messages of one camera, and of the instance labels its
+// segmentation indexes.
 struct CameraStreams {
   sensor_msgs::ImageConstPtr rgb, depth, segmentation;
   sensor_msgs::CameraInfoConstPtr info;
+  InstanceLabelsConstPtr labels;
 
   bool freshSince(const ros::Time& since, bool needs_segmentation) const {
     auto fresh = [&](const auto& msg) { return msg && msg->header.stamp >= since; };
@@ -127,8 +129,10 @@ class PerceptionNode {
                                         std::to_string(settings_.image_timeout) + " s from: " + missing);
     }
     std::vector<std::pair<std::string, CameraStreams>> images;
-    for (const auto& view : views) images.emplace_back(view, streams_[view]);
-    if (settings_.needs_segmentation) labels_snapshot_ = *labels_;
+    for (const auto& view : views) {
+      images.emplace_back(view, streams_[view]);
+      images.back().second.labels = labels_;
+    }
     return images;
   }
 
@@ -144,7 +148,7 @@ class PerceptionNode {
     frame.world_from_camera = tf2::transformToEigen(pose);
     if (settings_.needs_segmentation) {
       frame.instances = imageOf(*streams.segmentation, "32SC1", CV_32SC1, view + " segmentation image");
-      const auto& labels = labels_snapshot_;
+      const InstanceLabels& labels = *streams.labels;
       if (labels.tip_types.size() != labels.categories.size() || labels.tip_sizes.size() != labels.categories.size())
         throw perception::PerceptionError("/camera/instance_labels: its arrays differ in length");
       for (size_t i = 0; i < labels.categories.size(); ++i)
@@ -164,7 +168,6 @@ class PerceptionNode {
   std::condition_variable fresh_;
   std::map<std::string, CameraStreams> streams_;
   InstanceLabelsConstPtr labels_;
-  InstanceLabels labels_snapshot_;
 };
 
 }  // namespace

@@ -148,11 +148,8 @@ Eigen::VectorXd goalBehindAnObstacle(sim::SimWorld& world, const MotionSettings&
   CollisionWorld collisions(kinematics, settings.planning.collision_margin);
   collisions.refreshWorld();
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(0, 1);
   for (;;) {
-    Eigen::VectorXd q(from.size());
-    for (int i = 0; i < q.size(); ++i)
-      q[i] = kinematics.lowerLimits()[i] + unit(rng) * (kinematics.upperLimits()[i] - kinematics.lowerLimits()[i]);
+    const Eigen::VectorXd q = kinematics.randomArm(rng);
     if (collisions.armInCollision(q)) continue;
     for (double t = 0.05; t < 1.0; t += 0.05)
       if (collisions.armInCollision(from + t * (q - from))) return q;

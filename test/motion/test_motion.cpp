@@ -27,11 +27,8 @@ class KitchenMotion : public ::testing::Test {
   }
 
   Eigen::VectorXd randomFreeConfiguration(std::mt19937& rng) {
-    std::uniform_real_distribution<double> unit(0, 1);
     for (;;) {
-      Eigen::VectorXd q(kinematics.armDofs());
-      for (int i = 0; i < q.size(); ++i)
-        q[i] = kinematics.lowerLimits()[i] + unit(rng) * (kinematics.upperLimits()[i] - kinematics.lowerLimits()[i]);
+      const Eigen::VectorXd q = kinematics.randomArm(rng);
       if (!collisions->armInCollision(q)) return q;
     }
   }

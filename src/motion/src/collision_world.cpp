@@ -48,12 +48,9 @@ bool inSubtree(const mjModel* m, int body, int root) {
   return body == root;
 }
 
-fcl::Transform3d poseOf(const mjData* d, int geom) {
-  fcl::Transform3d pose = fcl::Transform3d::Identity();
-  pose.translation() = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * geom);
-  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * geom);
-  return pose;
-}
+fcl::Transform3d poseOf(const mjData* d, int geom) { return poseFromMujoco(d->geom_xpos + 3 * geom, d->geom_xmat + 9 * geom); }
+
+fcl::Transform3d bodyPose(const mjData* d, int body) { return poseFromMujoco(d->xpos + 3 * body, d->xmat + 9 * body); }
 
 struct ContactSearch {
   bool found = false;
@@ -78,7 +75,7 @@ bool stopAtFirstContact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void
 }  // namespace
 
 CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
-    : kinematics_(kinematics), margin_(margin), world_manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
+    : kinematics_(kinematics), world_manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
   const mjModel* m = kinematics.model();
   const int root = mj_name2id(m, mjOBJ_BODY, kinematics.robot().root_body.c_str());
   if (root < 0) throw MotionError("the model has no body '" + kinematics.robot().root_body + "'");
@@ -128,9 +125,7 @@ void CollisionWorld::placeRobot() {
     part.object->computeAABB();
   }
   if (held_body_ < 0) return;
-  fcl::Transform3d hand = fcl::Transform3d::Identity();
-  hand.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * hand_body_);
-  hand.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * hand_body_);
+  const fcl::Transform3d hand = bodyPose(d, hand_body_);
   for (size_t i = 0; i < held_parts_.size(); ++i) {
     auto& object = world_[held_parts_[i]].object;
     object->setTransform(hand * hand_to_held_ * held_geom_offsets_[i]);
@@ -159,17 +154,19 @@ std::pair<std::string, std::string> CollisionWorld::firstContact() {
 bool CollisionWorld::collides(std::pair<int, int>* contact) {
   placeRobot();
   const auto geom_of = [](const void* data) { return static_cast<int>(reinterpret_cast<intptr_t>(data)) - 1; };
-  std::vector<const Part*> moving;
-  for (const auto& part : robot_) moving.push_back(&part);
-  for (size_t index : held_parts_) moving.push_back(&world_[index]);
-  for (const Part* part : moving) {
+  const auto touches_world = [&](const Part& part) {
     ContactSearch search;
-    world_manager_->collide(part->object.get(), &search, stopAtFirstContact);
-    if (!search.found) continue;
-    const int a = geom_of(search.first), b = geom_of(search.second);
-    if (contact) *contact = {part->geom, a == part->geom ? b : a};
-    return true;
-  }
+    world_manager_->collide(part.object.get(), &search, stopAtFirstContact);
+    if (search.found && contact) {
+      const int a = geom_of(search.first), b = geom_of(search.second);
+      *contact = {part.geom, a == part.geom ? b : a};
+    }
+    return search.found;
+  };
+  for (const auto& part : robot_)
+    if (touches_world(part)) return true;
+  for (size_t index : held_parts_)  // what the hand carries moves with the robot
+    if (touches_world(world_[index])) return true;
   for (const auto& [a, b] : self_pairs_) {
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
@@ -181,7 +178,7 @@ bool CollisionWorld::collides(std::pair<int, int>* contact) {
   return false;
 }
 
-int CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents) {
+void CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents) {
   const mjModel* m = kinematics_.model();
   const mjData* d = kinematics_.data();
   restoreIgnored();
@@ -197,7 +194,6 @@ int CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::
       world_manager_->unregisterObject(world_[i].object.get());
     }
   world_manager_->update();
-  return static_cast<int>(bodies.size());
 }
 
 void CollisionWorld::restoreIgnored() {
@@ -212,15 +208,8 @@ void CollisionWorld::attach(const std::string& object) {
   restoreIgnored();
   kinematics_.forward();
   const mjData* d = kinematics_.data();
-  auto pose = [&](const mjtNum* position, const mjtNum* rotation) {
-    fcl::Transform3d t = fcl::Transform3d::Identity();
-    t.translation() = Eigen::Map<const Eigen::Vector3d>(position);
-    t.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation);
-    return t;
-  };
-  const fcl::Transform3d hand = pose(d->xpos + 3 * hand_body_, d->xmat + 9 * hand_body_);
-  const fcl::Transform3d held = pose(d->xpos + 3 * body, d->xmat + 9 * body);
-  hand_to_held_ = hand.inverse() * held;
+  const fcl::Transform3d held = bodyPose(d, body);
+  hand_to_held_ = bodyPose(d, hand_body_).inverse() * held;
   held_parts_.clear();
   held_geom_offsets_.clear();
   for (size_t i = 0; i < world_.size(); ++i)

@@ -20,6 +20,13 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& target, const Eigen::Matrix
 
 }  // namespace
 
+Eigen::Isometry3d poseFromMujoco(const mjtNum* position, const mjtNum* rotation) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(position);
+  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation);
+  return pose;
+}
+
 KinematicModel::KinematicModel(const mjModel* model, RobotSettings robot)
     : model_(model), data_(mj_makeData(model)), robot_(std::move(robot)) {
   const int n = static_cast<int>(robot_.arm_joints.size());
@@ -60,6 +67,13 @@ void KinematicModel::setArm(const Eigen::VectorXd& q) {
   for (int i = 0; i < armDofs(); ++i) data_->qpos[arm_qpos_[i]] = q[i];
 }
 
+Eigen::VectorXd KinematicModel::randomArm(std::mt19937& rng) const {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::VectorXd q(armDofs());
+  for (int i = 0; i < armDofs(); ++i) q[i] = lower_[i] + unit(rng) * (upper_[i] - lower_[i]);
+  return q;
+}
+
 Eigen::VectorXd KinematicModel::arm() const {
   Eigen::VectorXd q(armDofs());
   for (int i = 0; i < armDofs(); ++i) q[i] = data_->qpos[arm_qpos_[i]];
@@ -73,10 +87,7 @@ void KinematicModel::forward() {
 
 Eigen::Isometry3d KinematicModel::handPose() {
   forward();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * hand_site_);
-  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * hand_site_);
-  return pose;
+  return poseFromMujoco(data_->site_xpos + 3 * hand_site_, data_->site_xmat + 9 * hand_site_);
 }
 
 Eigen::Isometry3d KinematicModel::handPose(const Eigen::VectorXd& q) {
@@ -113,11 +124,8 @@ std::optional<Eigen::VectorXd> KinematicModel::solveIk(const Eigen::Isometry3d& 
                                                        const IkSettings& settings, std::mt19937& rng, bool position_only) {
   const Eigen::VectorXd kept = arm();
   std::optional<Eigen::VectorXd> solution;
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt <= settings.restarts && !solution; ++attempt) {
-    Eigen::VectorXd q = seed;
-    if (attempt > 0)
-      for (int i = 0; i < armDofs(); ++i) q[i] = lower_[i] + unit(rng) * (upper_[i] - lower_[i]);
+    Eigen::VectorXd q = attempt == 0 ? seed : randomArm(rng);
     if (descend(target, q, settings, position_only)) solution = q;
   }
   setArm(kept);

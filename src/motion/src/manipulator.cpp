@@ -131,20 +131,21 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
 
 Outcome Manipulator::pick(const core::ObjectEvidence& object) {
   if (!held_.empty()) return failed(Failure::PreconditionNotMet, "the hand already holds " + held_);
+  if (!object.extents.length || !object.extents.height)
+    return failed(Failure::PreconditionNotMet, "the extents of " + object.id + " are unknown: no grasp can be chosen");
   sync();
   const BasePose base = kinematics_->base();
-  const GraspSettings grasp_settings;
   const Eigen::Vector3d half(object.extents.length->value / 2 + kNear, object.extents.length->value / 2 + kNear,
                              object.extents.height->value / 2 + kNear);
   collisions_->ignoreObjectsIn(Eigen::Vector3d(object.position[0], object.position[1], object.position[2]), half);
-  for (const Grasp& grasp : graspsFor(object, Eigen::Vector2d(base.x, base.y), grasp_settings)) {
+  for (const Grasp& grasp : graspsFor(object, Eigen::Vector2d(base.x, base.y), grasps_)) {
     Eigen::Isometry3d lifted = grasp.hand;
     lifted.translation().z() += kLift;
     const Eigen::Vector3d approach = grasp.hand.translation() - Eigen::Vector3d(base.x, base.y, 0.0);
     const auto stand = standingPose({grasp.pregrasp, grasp.hand, lifted}, headingOf(approach));
     if (!stand) continue;
     if (Outcome driven = driveBase(*stand); !driven) return driven;
-    controller_.open(grasp_settings.open_width);
+    controller_.open(grasps_.open_width);
     if (Outcome reached = moveArmToPose(grasp.pregrasp); !reached) return reached;
     if (Outcome in = moveHandStraight(grasp.hand); !in) return in;
     held_ = controller_.close(std::max(0.0, grasp.width - kSqueeze));
@@ -170,11 +171,11 @@ Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   if (Outcome driven = driveBase(*stand); !driven) return driven;
   if (Outcome reached = moveArmToPose(above); !reached) return reached;
   if (Outcome down = moveHandStraight(release); !down) return down;
-  controller_.open(GraspSettings{}.open_width);
+  controller_.open(grasps_.open_width);
   collisions_->detach();
   held_.clear();
   Eigen::Isometry3d back = release;
-  back.translation() -= GraspSettings{}.approach * release.linear().col(0);
+  back.translation() -= grasps_.approach * release.linear().col(0);
   return moveHandStraight(back);
 }
 

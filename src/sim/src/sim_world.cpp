@@ -37,7 +37,7 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
   for (int joint = 0; joint < model()->njnt; ++joint)
     for (int body = model()->jnt_bodyid[joint]; body > 0; body = model()->body_parentid[body])
       if (body == torso) {
-        arm_dofs_.push_back(model()->jnt_dofadr[joint]);
+        gravity_compensated_dofs_.push_back(model()->jnt_dofadr[joint]);
         break;
       }
   mj_forward(model(), data());
@@ -49,7 +49,7 @@ void SimWorld::step(double seconds) {
   for (int i = 0; i < steps; ++i) {
     // The arm's controller compensates gravity, as a real one does: the
     // position actuators then track instead of sagging under the links' weight.
-    for (int dof : arm_dofs_) data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
+    for (int dof : gravity_compensated_dofs_) data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
     mj_step(model(), data());
   }
 }

@@ -35,8 +35,8 @@ class CollisionWorld {
   // Leaves out of the world the free objects whose origin lies in the box
   // around `centre` (half extents, world axes): the object perception saw
   // there, about to be grasped, which the fingers must reach around.
-  // attach() or detach() ends it. Returns how many objects it left out.
-  int ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents);
+  // attach() or detach() ends it.
+  void ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents);
   // Treats the body `object` (a free object) as part of the hand from now on.
   void attach(const std::string& object);
   void detach();
@@ -54,7 +54,6 @@ class CollisionWorld {
   bool collides(std::pair<int, int>* contact);
 
   KinematicModel& kinematics_;
-  double margin_;
   std::vector<Part> robot_, world_;
   std::unique_ptr<fcl::BroadPhaseCollisionManagerd> world_manager_;
   std::vector<std::pair<size_t, size_t>> self_pairs_;  // indices into robot_

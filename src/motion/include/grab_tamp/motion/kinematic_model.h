@@ -18,6 +18,9 @@ struct BasePose {
   double x = 0, y = 0, yaw = 0;
 };
 
+// A pose in MuJoCo's layout: a position and a row-major rotation matrix.
+Eigen::Isometry3d poseFromMujoco(const mjtNum* position, const mjtNum* rotation);
+
 class KinematicModel {
  public:
   // Throws MotionError naming a joint or site the model lacks.
@@ -40,6 +43,8 @@ class KinematicModel {
   BasePose base() const;
   void setArm(const Eigen::VectorXd& q);
   Eigen::VectorXd arm() const;
+  // An arm configuration drawn uniformly within the joint limits.
+  Eigen::VectorXd randomArm(std::mt19937& rng) const;
   // Recomputes every body, geom and site pose of the mirror.
   void forward();
 

@@ -61,6 +61,7 @@ class Manipulator {
   void sync();
 
   MotionSettings settings_;
+  GraspSettings grasps_;
   Controller& controller_;
   std::unique_ptr<KinematicModel> kinematics_;
   std::unique_ptr<CollisionWorld> collisions_;

@@ -64,7 +64,7 @@ class SimWorld {
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::string held_;
   std::vector<int> object_of_geom_;  // index into variant_.objects, -1 for fixtures and the robot
-  std::vector<int> arm_dofs_;        // the dofs above the torso: head, arm, fingers
+  std::vector<int> gravity_compensated_dofs_;  // above the torso: head, arm, fingers
 };
 
 }  // namespace grab_tamp::sim
