@@ -5,7 +5,7 @@ robot:
   arm_joints: [arm_1, arm_2, arm_3, arm_4, arm_5, arm_6, arm_7]
   base_joints: [base_x, base_y, base_yaw]
   hand_site: grasp_site       # the point between the finger pads
-  rest_posture: [0.0, -1.2, 0.0, 2.0, 0.0, 0.5, 0.0]  # hand 0.4 m ahead at 0.84 m, pointing down
+  rest_posture: [0.0, -1.5, 0.0, 2.1, 0.0, 1.3, 0.0]  # hand 0.35 m ahead at 0.94 m, pointing down
 
 ik:
   max_iterations: 150

@@ -115,8 +115,11 @@ target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LI
 target_compile_definitions(test_motion PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                            GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
-catkin_add_gtest(test_manipulation motion/test_manipulation.cpp)
-target_link_libraries(test_manipulation grab_tamp_motion grab_tamp_perception grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
-target_include_directories(test_manipulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_manipulation PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
-                           GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+# Manipulation and the action primitives in the simulated Kitchen, on perceived objects.
+foreach(name manipulation primitives)
+  catkin_add_gtest(test_${name} motion/test_${name}.cpp)
+  target_link_libraries(test_${name} grab_tamp_motion grab_tamp_perception grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${name} PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+                             GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+endforeach()

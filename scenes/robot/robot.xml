@@ -30,14 +30,14 @@
         <geom contype="2" conaffinity="1" name="shoulder_link" type="cylinder" size="0.055 0.05" mass="2.5" rgba="0.3 0.3 0.32 1"/>
         <body name="upper_arm" pos="0 0 0.06">
           <joint name="arm_2" type="hinge" axis="0 1 0" damping="3" range="-1.9 1.9"/>
-          <geom contype="2" conaffinity="1" name="upper_arm_link" type="capsule" fromto="0 0 0 0.22 0 0" size="0.045" mass="2" rgba="0.85 0.85 0.88 1"/>
-          <body name="upper_arm_roll" pos="0.22 0 0">
+          <geom contype="2" conaffinity="1" name="upper_arm_link" type="capsule" fromto="0 0 0 0.32 0 0" size="0.045" mass="2" rgba="0.85 0.85 0.88 1"/>
+          <body name="upper_arm_roll" pos="0.32 0 0">
             <joint name="arm_3" type="hinge" axis="1 0 0" damping="2" range="-2.9 2.9"/>
             <geom contype="2" conaffinity="1" name="elbow_link" type="cylinder" size="0.042 0.04" euler="0 1.5708 0" mass="1" rgba="0.3 0.3 0.32 1"/>
             <body name="forearm" pos="0.02 0 0">
-              <joint name="arm_4" type="hinge" axis="0 1 0" damping="2" range="-2.2 2.2"/>
-              <geom contype="2" conaffinity="1" name="forearm_link" type="capsule" fromto="0 0 0 0.2 0 0" size="0.038" mass="1.5" rgba="0.85 0.85 0.88 1"/>
-              <body name="wrist_roll" pos="0.2 0 0">
+              <joint name="arm_4" type="hinge" axis="0 1 0" damping="2" range="-2.6 2.6"/>
+              <geom contype="2" conaffinity="1" name="forearm_link" type="capsule" fromto="0 0 0 0.26 0 0" size="0.038" mass="1.5" rgba="0.85 0.85 0.88 1"/>
+              <body name="wrist_roll" pos="0.3 0 0">
                 <joint name="arm_5" type="hinge" axis="1 0 0" damping="1" range="-2.9 2.9"/>
                 <geom contype="2" conaffinity="1" name="wrist_roll_link" type="cylinder" size="0.035 0.03" euler="0 1.5708 0" mass="0.6" rgba="0.3 0.3 0.32 1"/>
                 <body name="wrist_pitch" pos="0.03 0 0">

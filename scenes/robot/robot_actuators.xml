@@ -9,7 +9,7 @@
   <position name="arm_1" joint="arm_1" kp="300" ctrlrange="-2.9 2.9" forcerange="-80 80"/>
   <position name="arm_2" joint="arm_2" kp="300" ctrlrange="-1.9 1.9" forcerange="-80 80"/>
   <position name="arm_3" joint="arm_3" kp="150" ctrlrange="-2.9 2.9" forcerange="-40 40"/>
-  <position name="arm_4" joint="arm_4" kp="150" ctrlrange="-2.2 2.2" forcerange="-40 40"/>
+  <position name="arm_4" joint="arm_4" kp="150" ctrlrange="-2.6 2.6" forcerange="-40 40"/>
   <position name="arm_5" joint="arm_5" kp="50" ctrlrange="-2.9 2.9" forcerange="-15 15"/>
   <position name="arm_6" joint="arm_6" kp="50" ctrlrange="-2.0 2.0" forcerange="-15 15"/>
   <position name="arm_7" joint="arm_7" kp="50" ctrlrange="-2.9 2.9" forcerange="-15 15"/>

@@ -11,6 +11,7 @@ add_library(grab_tamp_motion
   src/manipulator.cpp
   src/motion_planner.cpp
   src/motion_settings.cpp
+  src/primitives.cpp
   src/trajectory.cpp
 )
 target_include_directories(grab_tamp_motion PUBLIC

@@ -3,59 +3,15 @@
 // motions are planned by the motion library and executed by MuJoCo's
 // position actuators. Only the final check reads the simulator.
 #include <gtest/gtest.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "grab_tamp/motion/manipulator.h"
 #include "grab_tamp/perception/observation.h"
-#include "perception/sim_sensor_frames.h"
+#include "motion/sim_controller.h"
 
 namespace grab_tamp::motion {
 namespace {
 
-// Runs trajectories on a SimWorld: targets for the position actuators,
-// stepped in simulated time, then a short settle.
-class SimController : public Controller {
- public:
-  explicit SimController(sim::SimWorld& world) : world_(world) {}
-
-  void followArm(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) override {
-    follow(joints, trajectory);
-  }
-  void followBase(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) override {
-    follow(joints, trajectory);
-  }
-  void open(double width) override {
-    world_.detach();
-    fingers(width);
-  }
-  std::string close(double width) override {
-    fingers(width);
-    const std::string object = world_.objectBetweenFingers();
-    if (!object.empty()) world_.attach(object);
-    return world_.held();
-  }
-  std::vector<double> worldState() override {
-    return {world_.data()->qpos, world_.data()->qpos + world_.model()->nq};
-  }
-
- private:
-  void fingers(double width) {
-    world_.setJointTargets({"finger_left", "finger_right"}, {width / 2, width / 2});
-    world_.step(kFingerTime);
-  }
-
-  void follow(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) {
-    const double start = world_.data()->time;
-    for (const auto& point : trajectory) {
-      world_.setJointTargets(joints, {point.positions.data(), point.positions.data() + point.positions.size()});
-      while (world_.data()->time - start < point.time) world_.step(world_.model()->opt.timestep);
-    }
-    world_.step(kSettle);
-  }
-
-  static constexpr double kSettle = 0.4, kFingerTime = 0.5;
-  sim::SimWorld& world_;
-};
+using test::SimController;
 
 core::ObjectEvidence observed(sim::SimWorld& world, const std::string& label) {
   const auto settings = perception::PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
@@ -74,6 +30,8 @@ TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
   ASSERT_TRUE(cup.extents.height);
   SimController controller(world);
   Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  std::vector<std::string> phases;
+  manipulator.onPhase([&](const std::string& phase) { phases.push_back(phase); });
   const Outcome picked = manipulator.pick(cup);
   ASSERT_TRUE(picked) << toString(picked.failure) << ": " << picked.detail;
   EXPECT_EQ(manipulator.held(), "cup_a");
@@ -81,6 +39,7 @@ TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
   const Eigen::Vector3d target(1.0, -0.6, cup.position[2] - cup.extents.height->value / 2);
   const Outcome placed = manipulator.place(target);
   ASSERT_TRUE(placed) << toString(placed.failure) << ": " << placed.detail;
+  EXPECT_EQ(phases, (std::vector<std::string>{"approach", "grasp", "lift", "transport", "lower", "release", "retreat"}));
   world.step(1.0);
   // The evaluator's view: the cup rests upright on the counter at the target.
   const int body = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
@@ -95,11 +54,11 @@ TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
 }
 
 // An object the detector might have reported, standing on the counter.
-core::ObjectEvidence phantomCup(double x, double y) {
+core::ObjectEvidence phantomCup(double x, double y, double z = 0.97) {
   core::ObjectEvidence cup;
   cup.id = "cup_9";
   cup.label = "cup";
-  cup.position = {x, y, 0.97};
+  cup.position = {x, y, z};
   cup.extents = {core::Quantity{0.08, 0.002}, core::Quantity{0.08, 0.002}, core::Quantity{0.1, 0.002}};
   return cup;
 }
@@ -129,7 +88,7 @@ TEST_F(ManipulationFailures, ClosingOnAnObjectThatIsNotThereLosesTheGrasp) {
 
 TEST_F(ManipulationFailures, AnObjectOutOfReachIsAnIkFailure) {
   Manipulator manipulator(world.model(), settings, controller, 3);
-  const Outcome picked = manipulator.pick(phantomCup(1.45, 0.0));  // at the back of the counter, under the cabinets
+  const Outcome picked = manipulator.pick(phantomCup(1.32, -0.5, 1.86));  // on top of wall cabinet C1
   EXPECT_EQ(picked.failure, Failure::IkFailure) << picked.detail;
 }
 

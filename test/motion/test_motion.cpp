@@ -136,8 +136,11 @@ TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
 TEST_F(KitchenMotion, PlansAroundTheCounterAndItsObjects) {
   std::mt19937 rng(11);
   Eigen::Isometry3d above_cup = Eigen::Isometry3d::Identity();
+  above_cup.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
   above_cup.translation() = Eigen::Vector3d(0.95, -0.45, 1.15);  // over the mug, 10 cm above its rim
-  const auto goal = kinematics.solveIk(above_cup, kinematics.restPosture(), settings.ik, rng, true);
+  std::optional<Eigen::VectorXd> goal;  // a collision-free solution
+  for (int attempt = 0; attempt < 20 && !(goal && !collisions->armInCollision(*goal)); ++attempt)
+    goal = kinematics.solveIk(above_cup, attempt == 0 ? kinematics.restPosture() : kinematics.randomArm(rng), settings.ik, rng);
   ASSERT_TRUE(goal);
   ASSERT_FALSE(collisions->armInCollision(*goal));
   MotionPlanner planner(kinematics, *collisions, settings.planning);

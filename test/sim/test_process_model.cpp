@@ -204,17 +204,20 @@ TEST(Grasping, ClosedFingersOnAnObjectWeldItToTheHandUntilReleased) {
   world.setJointTargets({"finger_left", "finger_right"}, {0.04, 0.04});
   world.step(0.5);
   // Stand the stirrer upright between the open pads, then close them on it.
-  mjtNum grasp[3];
-  mju_copy3(grasp, world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, "grasp_site"));
+  const int site = requireId(world.model(), mjOBJ_SITE, "grasp_site");
+  const mjtNum* grasp = world.data()->site_xpos + 3 * site;
+  const mjtNum* frame = world.data()->site_xmat + 9 * site;  // row-major: column 0 is the approach
+  const mjtNum approach[3] = {frame[0], frame[3], frame[6]};
+  ASSERT_LT(approach[2], -0.9) << "the hand of the home posture points down";
   const mjtNum axis[3] = {0, 1, 0};
-  const mjtNum at[3] = {grasp[0] - 0.03, grasp[1], grasp[2]};
-  pose(world, "stirrer_1", at, axis, 3.14159 / 2);
+  const mjtNum at[3] = {grasp[0] - 0.03 * approach[0], grasp[1] - 0.03 * approach[1], grasp[2] - 0.03 * approach[2]};
+  pose(world, "stirrer_1", at, axis, 3.14159 / 2);  // upright, along the approach
   world.setJointTargets({"finger_left", "finger_right"}, {0.0, 0.0});
   world.step(0.3);
   ASSERT_EQ(world.objectBetweenFingers(), "stirrer_1");
   world.attach("stirrer_1");
   const int body = requireId(world.model(), mjOBJ_BODY, "stirrer_1");
-  world.setJointTargets({"arm_2"}, {-0.4});  // lift the arm: the stirrer goes along
+  world.setJointTargets({"arm_4"}, {1.2});  // raise the forearm: the stirrer goes along
   const double before = world.data()->xpos[3 * body + 2];
   world.step(1.0);
   EXPECT_GT(world.data()->xpos[3 * body + 2], before + 0.05);

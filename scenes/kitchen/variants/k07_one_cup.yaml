@@ -82,7 +82,7 @@ objects:
   category: spoon
   shape: stick
   region: D1
-  at: [-0.1, -0.12]
+  at: [-0.12, 0.0]
   yaw: 1.5708
   size:
     length: 0.16
@@ -93,7 +93,7 @@ objects:
   category: spoon
   shape: stick
   region: D1
-  at: [-0.1, 0]
+  at: [-0.05, 0.0]
   yaw: 1.5708
   size:
     length: 0.22
@@ -104,7 +104,7 @@ objects:
   category: stirrer
   shape: stick
   region: D1
-  at: [-0.1, 0.12]
+  at: [0.02, 0.0]
   yaw: 1.5708
   size:
     length: 0.2

@@ -52,7 +52,10 @@ fcl::Transform3d poseOf(const mjData* d, int geom) { return poseFromMujoco(d->ge
 
 fcl::Transform3d bodyPose(const mjData* d, int body) { return poseFromMujoco(d->xpos + 3 * body, d->xmat + 9 * body); }
 
+int geomOf(const void* user_data) { return static_cast<int>(reinterpret_cast<intptr_t>(user_data)) - 1; }
+
 struct ContactSearch {
+  const std::vector<char>* allowed = nullptr;  // per geom: contacts with it do not count
   bool found = false;
   const void* first = nullptr;
   const void* second = nullptr;
@@ -60,7 +63,8 @@ struct ContactSearch {
 
 bool stopAtFirstContact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* context) {
   auto* search = static_cast<ContactSearch*>(context);
-  if (!a->isFree() && !b->isFree() && a->getUserData() != b->getUserData()) {
+  const bool allowed = search->allowed && ((*search->allowed)[geomOf(a->getUserData())] || (*search->allowed)[geomOf(b->getUserData())]);
+  if (!allowed && !a->isFree() && !b->isFree() && a->getUserData() != b->getUserData()) {
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     if (fcl::collide(a, b, request, result) > 0) {
@@ -80,6 +84,7 @@ CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
   const int root = mj_name2id(m, mjOBJ_BODY, kinematics.robot().root_body.c_str());
   if (root < 0) throw MotionError("the model has no body '" + kinematics.robot().root_body + "'");
   hand_body_ = m->site_bodyid[mj_name2id(m, mjOBJ_SITE, kinematics.robot().hand_site.c_str())];
+  finger_contacts_allowed_.assign(m->ngeom, 0);
   kinematics_.forward();
   for (int geom = 0; geom < m->ngeom; ++geom) {
     const bool robot = inSubtree(m, m->geom_bodyid[geom], root);
@@ -91,15 +96,16 @@ CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
   }
   for (const auto& part : world_) world_manager_->registerObject(part.object.get());
   world_manager_->setup();
-  // Self-collision pairs: not one body, not parent and child, not siblings, not touching at rest.
+  // Self-collision pairs: not one body, not parent and child or grandchild, not siblings, not touching at rest.
   const Eigen::VectorXd arm = kinematics_.arm();
   kinematics_.setArm(kinematics_.restPosture());
   placeRobot();
   for (size_t a = 0; a < robot_.size(); ++a)
     for (size_t b = a + 1; b < robot_.size(); ++b) {
       const int ba = robot_[a].body, bb = robot_[b].body;
-      const bool related = ba == bb || m->body_parentid[ba] == bb || m->body_parentid[bb] == ba ||
-                           m->body_parentid[ba] == m->body_parentid[bb];  // siblings: the two fingers
+      const int pa = m->body_parentid[ba], pb = m->body_parentid[bb];
+      const bool related = ba == bb || pa == bb || pb == ba || pa == pb ||  // siblings: the two fingers
+                           m->body_parentid[pa] == bb || m->body_parentid[pb] == ba;  // across one short link
       if (related) continue;
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
@@ -153,12 +159,12 @@ std::pair<std::string, std::string> CollisionWorld::firstContact() {
 
 bool CollisionWorld::collides(std::pair<int, int>* contact) {
   placeRobot();
-  const auto geom_of = [](const void* data) { return static_cast<int>(reinterpret_cast<intptr_t>(data)) - 1; };
   const auto touches_world = [&](const Part& part) {
     ContactSearch search;
+    if (isFinger(part)) search.allowed = &finger_contacts_allowed_;
     world_manager_->collide(part.object.get(), &search, stopAtFirstContact);
     if (search.found && contact) {
-      const int a = geom_of(search.first), b = geom_of(search.second);
+      const int a = geomOf(search.first), b = geomOf(search.second);
       *contact = {part.geom, a == part.geom ? b : a};
     }
     return search.found;
@@ -194,11 +200,18 @@ void CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen:
       world_manager_->unregisterObject(world_[i].object.get());
     }
   world_manager_->update();
+  const fcl::AABBd zone(centre - half_extents, centre + half_extents);
+  for (const auto& part : world_) finger_contacts_allowed_[part.geom] = part.object->getAABB().overlap(zone);
 }
 
 void CollisionWorld::restoreIgnored() {
   for (size_t index : ignored_parts_) world_manager_->registerObject(world_[index].object.get());
   ignored_parts_.clear();
+  std::fill(finger_contacts_allowed_.begin(), finger_contacts_allowed_.end(), 0);
+}
+
+bool CollisionWorld::isFinger(const Part& part) const {
+  return kinematics_.model()->body_parentid[part.body] == hand_body_;
 }
 
 void CollisionWorld::attach(const std::string& object) {

@@ -22,6 +22,64 @@ Grasp withPregrasp(const Eigen::Isometry3d& hand, double width, double approach)
   return grasp;
 }
 
+const double kPitches[] = {0.8, 0.5, 1.1, 0.0};  // radians from straight down a top grasp leans towards its far side
+constexpr double kMaxInwardPitch = 0.5;
+constexpr double kElongated = 3.0;     // length over width beyond which an object is held near an end
+constexpr double kMinWall = 0.004;     // rims thinner than this are pinched as if this thick
+constexpr int kRimGrasps = 6;          // around the rim, nearest first
+
+// A hand coming down, leaning by `pitch` towards `lean` (horizontal), its
+// fingers closing along `closing` made square to the approach.
+Eigen::Isometry3d downwardHand(const Eigen::Vector3d& at, const Eigen::Vector3d& lean, const Eigen::Vector3d& closing,
+                               double pitch) {
+  const Eigen::Vector3d approach = std::cos(pitch) * -Eigen::Vector3d::UnitZ() + std::sin(pitch) * lean;
+  return handPose(at, approach, closing - closing.dot(approach) * approach);
+}
+
+void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
+                  std::vector<Grasp>& grasps) {
+  const double length = object.extents.length->value, width = object.extents.width->value;
+  const double height = object.extents.height->value;
+  Eigen::Vector3d along(std::cos(object.yaw), std::sin(object.yaw), 0.0);
+  const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
+  const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
+  if (along.dot(away) < 0) along = -along;  // the hand leans along the object, away from the robot
+  std::vector<double> offsets{0.0};
+  if (length > kElongated * width) offsets = {length / 2 - s.end_margin, -(length / 2 - s.end_margin), 0.0};
+  for (double offset : offsets)
+    for (double pitch : kPitches) {
+      // The pads' lowest corner is finger_tip along the approach and half a pad
+      // across it from the site: on a flat object it goes down to the support
+      // (a millimetre into it, where perception put it), so that the pads close
+      // on the object's whole thickness and it cannot slip under them.
+      const double lowest = s.finger_tip * std::cos(pitch) + s.pad_half_height * std::sin(pitch);
+      const double z = std::max(bottom + height - std::min(s.top_depth, height / 2), bottom + lowest - 0.001);
+      const Eigen::Vector3d at(object.position[0], object.position[1], z);
+      grasps.push_back(withPregrasp(downwardHand(at + offset * along, along, across, pitch), width, s.approach));
+    }
+}
+
+void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
+                  std::vector<Grasp>& grasps) {
+  const double outer = object.extents.length->value / 2, inner = object.cavity.opening->value / 2;
+  const double wall = std::max(kMinWall, outer - inner);
+  const Eigen::Vector3d centre(object.position[0], object.position[1], 0.0);
+  const double nearest = std::atan2(from.y() - centre.y(), from.x() - centre.x());
+  const double top = bottom + object.extents.height->value;
+  for (int k = 0; k < kRimGrasps; ++k) {
+    const double angle = nearest + (k % 2 ? 1 : -1) * ((k + 1) / 2) * (M_PI / kRimGrasps);
+    const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0.0);
+    const Eigen::Vector3d at = centre + (inner + wall / 2) * radial + Eigen::Vector3d(0, 0, top - s.top_depth);
+    // Leaning along the rim keeps the fingers closing straight across the
+    // wall; leaning inwards tilts them, tolerable only a little.
+    const Eigen::Vector3d along_rim(-radial.y(), radial.x(), 0.0);
+    for (double pitch : kPitches)
+      for (const Eigen::Vector3d& lean : {along_rim, Eigen::Vector3d(-along_rim), Eigen::Vector3d(-radial)})
+        if (lean.dot(radial) > -0.5 || pitch <= kMaxInwardPitch)
+          grasps.push_back(withPregrasp(downwardHand(at, lean, radial, pitch), wall, s.approach));
+  }
+}
+
 }  // namespace
 
 std::vector<Grasp> graspsFor(const core::ObjectEvidence& object, const Eigen::Vector2d& from, const GraspSettings& s) {
@@ -40,12 +98,8 @@ std::vector<Grasp> graspsFor(const core::ObjectEvidence& object, const Eigen::Ve
     const Eigen::Vector3d at(centre.x(), centre.y(), bottom + s.side_height * height);
     grasps.push_back(withPregrasp(handPose(at, towards, up.cross(towards)), width, s.approach));
   }
-  // Top grasps: straight down, fingers closing across the narrow axis.
-  if (width <= s.max_width) {
-    const Eigen::Vector3d across(-std::sin(object.yaw), std::cos(object.yaw), 0.0);
-    const Eigen::Vector3d at(centre.x(), centre.y(), bottom + height - std::min(s.top_depth, height / 2));
-    grasps.push_back(withPregrasp(handPose(at, -up, across), width, s.approach));
-  }
+  if (width <= s.max_width) addTopGrasps(object, from, bottom, s, grasps);
+  else if (object.cavity.opening && object.cavity.opening->value < length) addRimGrasps(object, from, bottom, s, grasps);
   return grasps;
 }
 

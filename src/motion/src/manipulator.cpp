@@ -9,12 +9,18 @@ constexpr double kStraightStep = 0.01;  // metres between IK steps of a straight
 constexpr double kLift = 0.12;          // how high a picked object is lifted
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
-constexpr int kStandingSamples = 80;
-constexpr double kSqueeze = 0.004;     // fingers close this much under the measured width
+constexpr int kStandingSamples = 120;
+constexpr int kFreeIkAttempts = 3;
+const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame      // IK from the given seed, the rest posture, a random one
+// The fingers close this far under the perceived width: they press the
+// object and centre a thin one between them, but a thin wall, squeezed harder,
+// lets the pads through.
+constexpr double kSqueeze = 0.01;
+constexpr double kPreshapeClearance = 0.04;  // the fingers open this much wider than the object
 constexpr double kNear = 0.02;          // slack around a perceived box that still counts as the object
 // Standing poses: this far behind the hand's first pose (m), this far to
 // either side, headings spread by this much (rad).
-constexpr double kStandMin = 0.3, kStandMax = 0.7, kStandLateral = 0.25, kStandTurn = 0.3;
+constexpr double kStandMin = 0.3, kStandMax = 0.8, kStandLateral = 0.25, kStandTurn = 0.3;
 
 double headingOf(const Eigen::Vector3d& direction) { return std::atan2(direction.y(), direction.x()); }
 
@@ -30,6 +36,7 @@ const char* toString(Failure failure) {
     case Failure::Collision: return "collision";
     case Failure::GraspLost: return "grasp lost";
     case Failure::PreconditionNotMet: return "precondition not met in the world";
+    case Failure::Cancelled: return "cancelled";
   }
   return "?";
 }
@@ -49,36 +56,83 @@ void Manipulator::sync() {
   if (collisions_) collisions_->refreshWorld();
 }
 
-std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading) {
+void Manipulator::phase(const std::string& name) const {
+  if (phase_) phase_(name);
+}
+
+std::optional<Eigen::VectorXd> Manipulator::freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed) {
+  for (int attempt = 0; attempt < kFreeIkAttempts; ++attempt) {
+    const Eigen::VectorXd start = attempt == 0 ? seed : attempt == 1 ? kinematics_->restPosture() : kinematics_->randomArm(rng_);
+    const auto q = kinematics_->solveIk(hand, start, settings_.ik, rng_);
+    if (q && !collisions_->armInCollision(*q)) return q;
+  }
+  return std::nullopt;
+}
+
+bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
+  bool reachable = true;
+  for (size_t i = 0; i < poses.size() && reachable; ++i) {
+    if (checks.zone && i == checks.zone->from_pose) collisions_->ignoreObjectsIn(checks.zone->centre, checks.zone->half_extents);
+    reachable = i < checks.ik_only_from ? freeIk(poses[i], kinematics_->restPosture()).has_value()
+                                        : kinematics_->solveIk(poses[i], kinematics_->restPosture(), settings_.ik, rng_).has_value();
+  }
+  if (checks.zone) collisions_->stopIgnoring();
+  return reachable;
+}
+
+std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading,
+                                                 const PoseChecks& checks) {
   sync();
   const BasePose kept = kinematics_->base();
+  const Eigen::VectorXd arm = kinematics_->arm();
+  const bool here = reachableFromHere(poses, checks);  // no drive when the base already stands well
+  kinematics_->setArm(arm);
+  if (here) return kept;
   const Eigen::Vector3d point = poses.front().translation();
   std::uniform_real_distribution<double> distance(kStandMin, kStandMax), lateral(-kStandLateral, kStandLateral);
+  std::uniform_real_distribution<double> anywhere(-M_PI, M_PI);
   std::normal_distribution<double> turn(0.0, kStandTurn);
   std::optional<BasePose> found;
+  const Eigen::VectorXd driving = drivingPosture(arm);
+  // Half the samples behind the hand's heading, half from all round (a
+  // heading along the counter leaves no room behind it), facing the point.
   for (int sample = 0; sample < kStandingSamples && !found; ++sample) {
-    const double a = heading + turn(rng_), d = distance(rng_), side = lateral(rng_);
+    const double a = sample % 2 ? anywhere(rng_) : heading + turn(rng_), d = distance(rng_), side = lateral(rng_);
     const BasePose base{point.x() - d * std::cos(a) - side * std::sin(a), point.y() - d * std::sin(a) + side * std::cos(a),
-                        a + turn(rng_)};
+                        std::remainder(a + turn(rng_), 2 * M_PI)};
     kinematics_->setBase(base);
-    if (collisions_->armInCollision(kinematics_->restPosture())) continue;
-    bool reachable = true;
-    for (const auto& pose : poses) {
-      const auto q = kinematics_->solveIk(pose, kinematics_->restPosture(), settings_.ik, rng_);
-      reachable = reachable && q && !collisions_->armInCollision(*q);
-      if (!reachable) break;
-    }
-    if (reachable) found = base;
+    if (collisions_->armInCollision(driving)) continue;
+    if (reachableFromHere(poses, checks)) found = base;
   }
   kinematics_->setBase(kept);
+  kinematics_->setArm(arm);
   return found;
+}
+
+// An empty hand drives tucked in at the rest posture; a full one with the
+// hand drawn in above the base, keeping the object as it was lifted. The
+// posture is in the base's frame, the same wherever the base stands.
+Eigen::VectorXd Manipulator::drivingPosture(const Eigen::VectorXd& arm) const {
+  if (held_.empty()) return kinematics_->restPosture();
+  return carry_posture_ ? *carry_posture_ : arm;
+}
+
+void Manipulator::chooseCarryPosture() {
+  sync();
+  const BasePose base = kinematics_->base();
+  const Eigen::VectorXd arm = kinematics_->arm();
+  Eigen::Isometry3d carried = kinematics_->handPose(arm);
+  carried.translation() = Eigen::Vector3d(base.x, base.y, 0) +
+                          Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * kCarriedHand;
+  carry_posture_ = freeIk(carried, arm);
+  kinematics_->setArm(arm);
 }
 
 Outcome Manipulator::driveBase(const BasePose& goal) {
   sync();
   const BasePose start = kinematics_->base();
   if (std::hypot(goal.x - start.x, goal.y - start.y) + std::abs(goal.yaw - start.yaw) < kCloseEnough) return {};
-  const Outcome tucked = moveArmTo(kinematics_->restPosture());
+  const Outcome tucked = moveArmTo(drivingPosture(kinematics_->arm()));
   if (!tucked) return tucked;
   const BasePath path = planner_->planBase(goal, BaseBounds{});
   if (path.status != PlanStatus::Solved)
@@ -99,16 +153,32 @@ Outcome Manipulator::moveArmTo(const Eigen::VectorXd& goal) {
   if (path.status != PlanStatus::Solved)
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,
                   std::string("arm: ") + toString(path.status) + " " + path.detail);
-  controller_.followArm(settings_.robot.arm_joints, timeParameterize(path.waypoints, settings_.limits.max_velocity,
-                                                                     settings_.limits.max_acceleration, kTimeStep));
+  return followArmPath(path.waypoints, 1.0);
+}
+
+Outcome Manipulator::followArmPath(const std::vector<Eigen::VectorXd>& waypoints, double speed_fraction) {
+  controller_.followArm(settings_.robot.arm_joints,
+                        timeParameterize(waypoints, settings_.limits.max_velocity * speed_fraction,
+                                         settings_.limits.max_acceleration * speed_fraction, kTimeStep));
   return {};
+}
+
+Outcome Manipulator::moveArmDirect(const Eigen::VectorXd& goal) {
+  sync();
+  const std::vector<Eigen::VectorXd> line{kinematics_->arm(), goal};
+  if (collisions_->armInCollision(goal)) {
+    const auto [a, b] = collisions_->firstContact();
+    return failed(Failure::Collision, "arm: goal in collision: " + a + " touches " + b);
+  }
+  if (!planner_->denselyFree(line)) return moveArmTo(goal);  // the straight line clips something: plan around it
+  return followArmPath(line, 1.0);
 }
 
 Outcome Manipulator::moveArmToPose(const Eigen::Isometry3d& hand) {
   sync();
-  const auto q = kinematics_->solveIk(hand, kinematics_->arm(), settings_.ik, rng_);
-  if (!q) return failed(Failure::IkFailure, "no arm configuration reaches the hand pose");
-  return moveArmTo(*q);
+  const auto q = freeIk(hand, kinematics_->arm());
+  if (!q) return failed(Failure::IkFailure, "no collision-free arm configuration reaches the hand pose");
+  return moveArmDirect(*q);
 }
 
 Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
@@ -124,9 +194,14 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
     if (!q) return failed(Failure::IkFailure, "a straight hand motion leaves the arm's reach");
     waypoints.push_back(*q);
   }
-  controller_.followArm(settings_.robot.arm_joints, timeParameterize(waypoints, settings_.limits.max_velocity / 2,
-                                                                     settings_.limits.max_acceleration / 2, kTimeStep));
-  return {};
+  return followArmPath(waypoints, 0.5);
+}
+
+Outcome Manipulator::standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading, size_t ik_only_from) {
+  const auto stand = standingPose(hands, heading, {nullptr, ik_only_from});
+  if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the motion's hand poses");
+  if (Outcome driven = driveBase(*stand); !driven) return driven;
+  return moveArmToPose(hands.front());
 }
 
 Outcome Manipulator::pick(const core::ObjectEvidence& object) {
@@ -137,46 +212,141 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
   const BasePose base = kinematics_->base();
   const Eigen::Vector3d half(object.extents.length->value / 2 + kNear, object.extents.length->value / 2 + kNear,
                              object.extents.height->value / 2 + kNear);
-  collisions_->ignoreObjectsIn(Eigen::Vector3d(object.position[0], object.position[1], object.position[2]), half);
-  for (const Grasp& grasp : graspsFor(object, Eigen::Vector2d(base.x, base.y), grasps_)) {
+  const Eigen::Vector3d centre(object.position[0], object.position[1], object.position[2]);
+  phase("approach");
+  // Opened first, so that every check sees the fingers as they come in, and
+  // no wider than the object needs: drawers and neighbours leave little room.
+  const std::vector<Grasp> candidates = graspsFor(object, Eigen::Vector2d(base.x, base.y), grasps_);
+  double widest = 0;
+  for (const Grasp& grasp : candidates) widest = std::max(widest, grasp.width);
+  controller_.open(std::min(grasps_.open_width, widest + kPreshapeClearance));
+  Outcome last = failed(Failure::IkFailure, "no standing pose reaches a grasp of " + object.id);
+  for (const Grasp& grasp : candidates) {
     Eigen::Isometry3d lifted = grasp.hand;
     lifted.translation().z() += kLift;
     const Eigen::Vector3d approach = grasp.hand.translation() - Eigen::Vector3d(base.x, base.y, 0.0);
-    const auto stand = standingPose({grasp.pregrasp, grasp.hand, lifted}, headingOf(approach));
+    // The object is left out where the fingers reach around it: at the grasp
+    // and on the straight way in, not on the way to the pre-grasp.
+    const GraspZone zone{centre, half, 1};
+    const auto stand = standingPose({grasp.pregrasp, grasp.hand, lifted}, headingOf(approach), {&zone});
     if (!stand) continue;
     if (Outcome driven = driveBase(*stand); !driven) return driven;
-    controller_.open(grasps_.open_width);
-    if (Outcome reached = moveArmToPose(grasp.pregrasp); !reached) return reached;
+    // Where the base stopped, a little off its goal, this candidate may no
+    // longer be free: the next one is tried from here.
+    if (Outcome reached = moveArmToPose(grasp.pregrasp); !reached) {
+      last = reached;
+      continue;
+    }
+    collisions_->ignoreObjectsIn(centre, half);
     if (Outcome in = moveHandStraight(grasp.hand); !in) return in;
+    phase("grasp");
     held_ = controller_.close(std::max(0.0, grasp.width - kSqueeze));
     if (held_.empty()) return failed(Failure::GraspLost, "the fingers closed on nothing at " + object.id);
     sync();
     collisions_->attach(held_);
+    held_evidence_ = object;
     held_height_ = grasp.hand.translation().z() - (object.position[2] - object.extents.height->value / 2);
     grasp_hand_ = grasp.hand;
-    return moveHandStraight(lifted);
+    hand_in_object_ = heldPoseAtGrasp().inverse() * grasp.hand;
+    phase("lift");
+    const Outcome up = moveHandStraight(lifted);
+    if (up) chooseCarryPosture();
+    return up;
   }
-  return failed(Failure::IkFailure, "no standing pose reaches a grasp of " + object.id);
+  return last;
+}
+
+Eigen::Isometry3d Manipulator::heldPoseAtGrasp() const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(held_evidence_.position[0], held_evidence_.position[1], held_evidence_.position[2]);
+  pose.linear() = Eigen::AngleAxisd(held_evidence_.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
 }
 
 Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   if (held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds nothing to place");
-  Eigen::Isometry3d release = grasp_hand_;
-  release.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + 0.005);
-  Eigen::Isometry3d above = release;
+  Eigen::Isometry3d release_pose = grasp_hand_;
+  release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + 0.005);
+  Eigen::Isometry3d above = release_pose;
   above.translation().z() += kLift;
-  // The hand keeps the grasp's orientation, so the robot stands behind its approach.
-  const auto stand = standingPose({above, release}, headingOf(release.linear().col(0)));
-  if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the place");
+  phase("transport");
+  // The hand keeps the grasp's orientation, so the robot stands behind its
+  // approach. At the release the fingers may touch the support, as they did at the grasp.
+  const double height = held_evidence_.extents.height->value, length = held_evidence_.extents.length->value;
+  const GraspZone zone{bottom + Eigen::Vector3d(0, 0, height / 2),
+                       Eigen::Vector3d(length / 2 + kNear, length / 2 + kNear, height / 2 + kNear), 1};
+  const auto stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
+  if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
   if (Outcome driven = driveBase(*stand); !driven) return driven;
   if (Outcome reached = moveArmToPose(above); !reached) return reached;
-  if (Outcome down = moveHandStraight(release); !down) return down;
+  phase("lower");
+  if (Outcome down = moveHandStraight(release_pose); !down) return down;
+  return release(grasps_.approach);
+}
+
+Outcome Manipulator::placeBack() {
+  const Eigen::Vector3d spot = grasp_hand_.translation() - Eigen::Vector3d(0, 0, held_height_);
+  return place(spot);
+}
+
+Outcome Manipulator::release(double distance) {
+  if (held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds nothing to release");
+  phase("release");
   controller_.open(grasps_.open_width);
   collisions_->detach();
   held_.clear();
-  Eigen::Isometry3d back = release;
-  back.translation() -= grasps_.approach * release.linear().col(0);
+  carry_posture_.reset();
+  sync();
+  Eigen::Isometry3d back = kinematics_->handPose(kinematics_->arm());
+  back.translation() -= distance * back.linear().col(0);
+  phase("retreat");
   return moveHandStraight(back);
+}
+
+Outcome Manipulator::carry(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& also_reachable) {
+  if (held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds nothing to carry");
+  std::vector<Eigen::Isometry3d> hands;
+  for (const auto& pose : poses) hands.push_back(pose * hand_in_object_);
+  std::vector<Eigen::Isometry3d> reach = hands;
+  for (const auto& pose : also_reachable) reach.push_back(pose * hand_in_object_);
+  const Eigen::Vector3d towards = hands.front().translation();
+  sync();
+  const BasePose base = kinematics_->base();
+  phase("transport");
+  if (Outcome reached = standAndReach(reach, std::atan2(towards.y() - base.y, towards.x() - base.x), hands.size()); !reached)
+    return reached;
+  for (size_t i = 1; i < hands.size(); ++i) {
+    sync();
+    const auto q = freeIk(hands[i], kinematics_->arm());
+    if (!q) return failed(Failure::IkFailure, "no collision-free arm configuration takes the held object to its next pose");
+    if (Outcome moved = moveArmDirect(*q); !moved) return moved;
+  }
+  return {};
+}
+
+Outcome Manipulator::stroke(const Eigen::Isometry3d& pose) { return moveHandStraight(pose * hand_in_object_); }
+
+Outcome Manipulator::articulate(const std::string& region, const Eigen::Vector3d& front, bool open) {
+  if (!held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds " + held_ + " and cannot work " + region);
+  sync();
+  const BasePose base = kinematics_->base();
+  Eigen::Vector3d away = front - Eigen::Vector3d(base.x, base.y, front.z());
+  away.z() = 0;
+  if (away.norm() < 1e-6) away = Eigen::Vector3d::UnitX();
+  away.normalize();
+  const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(away);
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.linear().col(0) = away;
+  at.linear().col(1) = closing;
+  at.linear().col(2) = away.cross(closing);
+  at.translation() = front - grasps_.approach / 2 * away;  // the pads just short of the front
+  phase("approach");
+  if (Outcome reached = standAndReach({at}, headingOf(away)); !reached) return reached;
+  phase(open ? "open" : "close");
+  std::string reason;
+  if (!controller_.articulate(region, open, reason)) return failed(Failure::PreconditionNotMet, reason);
+  phase("retreat");
+  return moveArmTo(kinematics_->restPosture());
 }
 
 }  // namespace grab_tamp::motion

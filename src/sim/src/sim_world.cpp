@@ -40,8 +40,25 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
         gravity_compensated_dofs_.push_back(model()->jnt_dofadr[joint]);
         break;
       }
+  goHome(scenes_dir + "/robot/home.yaml");
   mj_forward(model(), data());
   step(kSettleSeconds);
+}
+
+void SimWorld::goHome(const std::string& path) {
+  const core::Json home = core::loadDocument(path);
+  if (!home.is_object()) throw core::InputError({path + ": must map robot joints to positions"});
+  std::vector<std::string> joints;
+  std::vector<double> positions;
+  for (const auto& [joint, position] : home.items()) {
+    if (!position.is_number()) throw core::InputError({path + ": " + joint + ": must be a number (radians or metres)"});
+    const int id = mj_name2id(model(), mjOBJ_JOINT, joint.c_str());
+    if (id < 0) throw core::InputError({path + ": " + joint + ": the robot has no such joint"});
+    data_->qpos[model()->jnt_qposadr[id]] = position.get<double>();
+    joints.push_back(joint);
+    positions.push_back(position.get<double>());
+  }
+  setJointTargets(joints, positions);
 }
 
 void SimWorld::step(double seconds) {

@@ -3,8 +3,8 @@
 // box, cylinder, capsule, sphere or mesh BVH at its pose in the kinematic
 // model's mirror. The robot's geoms (below robot.root_body, inflated by a
 // margin) are checked against the world's and against each other, except
-// pairs in one body, in adjacent or sibling bodies, or touching at the rest
-// posture.
+// pairs in one body, in adjacent, sibling or grandparent and grandchild
+// bodies (the wrist's short links), or touching at the rest posture.
 // A held object moves with the hand and is checked against the world.
 #include <fcl/fcl.h>
 
@@ -34,9 +34,12 @@ class CollisionWorld {
 
   // Leaves out of the world the free objects whose origin lies in the box
   // around `centre` (half extents, world axes): the object perception saw
-  // there, about to be grasped, which the fingers must reach around.
-  // attach() or detach() ends it.
+  // there, about to be grasped, which the fingers must reach around. The
+  // fingers may also touch what reaches into the box, such as the drawer
+  // floor under a spoon, as closing fingers do. attach() or detach() ends it.
   void ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents);
+  // Counts everything again.
+  void stopIgnoring() { restoreIgnored(); }
   // Treats the body `object` (a free object) as part of the hand from now on.
   void attach(const std::string& object);
   void detach();
@@ -51,6 +54,7 @@ class CollisionWorld {
 
   void placeRobot();
   void restoreIgnored();
+  bool isFinger(const Part& part) const;
   bool collides(std::pair<int, int>* contact);
 
   KinematicModel& kinematics_;
@@ -61,6 +65,7 @@ class CollisionWorld {
   std::vector<fcl::Transform3d> held_geom_offsets_;    // each of them in the held object's frame
   std::string held_name_;
   std::vector<size_t> ignored_parts_;
+  std::vector<char> finger_contacts_allowed_;  // per geom, while a grasp is under way
   int held_body_ = -1, hand_body_ = -1;
   Eigen::Isometry3d hand_to_held_ = Eigen::Isometry3d::Identity();
 };

@@ -4,8 +4,11 @@
 // line, grasp and release. Motions run on a Controller (the simulator in
 // tests, the sim bridge's trajectory actions in the node); the collision
 // world is refreshed from the controller's state before each.
+#include <functional>
+#include <limits>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "grab_tamp/motion/grasp.h"
@@ -14,7 +17,7 @@
 
 namespace grab_tamp::motion {
 
-enum class Failure { None, IkFailure, PlanningTimeout, Collision, GraspLost, PreconditionNotMet };
+enum class Failure { None, IkFailure, PlanningTimeout, Collision, GraspLost, PreconditionNotMet, Cancelled };
 const char* toString(Failure failure);
 
 struct Outcome {
@@ -30,11 +33,32 @@ class Controller {
   virtual void followBase(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) = 0;
   // Opens the fingers to `width`, releasing what they hold.
   virtual void open(double width) = 0;
-  // Closes the fingers to `width` (a little under the object's, to press
-  // it); the object held afterwards, or "".
+  // Closes the fingers towards `width` (force-limited, they stop on what is
+  // between them); the object held afterwards, or "".
   virtual std::string close(double width) = 0;
+  // Drives a region's articulation (drawer, door, lid) open or closed while
+  // the hand is at its front; false with a reason when it cannot.
+  virtual bool articulate(const std::string& region, bool open, std::string& reason) = 0;
   // The world's state (qpos) the collision world mirrors.
   virtual std::vector<double> worldState() = 0;
+};
+
+// Thrown by a Controller whose motion was cancelled (a preempted goal).
+struct MotionCancelled : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// How standingPose checks its poses. From `zone->from_pose` on, with the
+// object in the zone left out (CollisionWorld::ignoreObjectsIn): the grasp
+// and the lift. From `ik_only_from` on, only for reach, not for collisions:
+// the strokes that touch a vessel's floor.
+struct GraspZone {
+  Eigen::Vector3d centre, half_extents;
+  size_t from_pose;
+};
+struct PoseChecks {
+  const GraspZone* zone = nullptr;
+  size_t ik_only_from = std::numeric_limits<size_t>::max();
 };
 
 class Manipulator {
@@ -44,21 +68,56 @@ class Manipulator {
   // A collision-free base pose from which IK reaches every hand pose of
   // `poses`: sampled behind the first pose along `heading` (the direction
   // the hand approaches in), facing it.
-  std::optional<BasePose> standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading);
+  std::optional<BasePose> standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading,
+                                       const PoseChecks& checks = {});
   Outcome driveBase(const BasePose& goal);
   Outcome moveArmTo(const Eigen::VectorXd& goal);
   Outcome moveArmToPose(const Eigen::Isometry3d& hand);
   // Straight hand motion to `to` through IK steps a centimetre apart.
   Outcome moveHandStraight(const Eigen::Isometry3d& to);
+  // Straight joint-space motion, checked densely for collisions.
+  Outcome moveArmDirect(const Eigen::VectorXd& goal);
   // Stands where it can, grasps by the first reachable candidate, lifts.
   Outcome pick(const core::ObjectEvidence& object);
   // Lowers the held object so its bottom reaches `bottom`, releases it, retreats.
   Outcome place(const Eigen::Vector3d& bottom);
+  // Puts the held object back where it was picked from.
+  Outcome placeBack();
+  // Takes the held object through `poses` (of the object, as perceived when
+  // picked): stands where every pose is reachable, plans to the first, then
+  // moves straight in joint space (collision-checked) from pose to pose.
+  // The stand must also reach `also_reachable`, poses of later strokes.
+  Outcome carry(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& also_reachable = {});
+  // Straight hand motion that takes the held object to `pose`, unchecked:
+  // the stroke of a stirrer to a vessel's floor.
+  Outcome stroke(const Eigen::Isometry3d& pose);
+  // Opens the fingers where the hand is and backs off `distance` along the approach.
+  Outcome release(double distance);
+  // Drives a region's articulation with the hand at `front` (a point the
+  // hand reaches horizontally, away from the base).
+  Outcome articulate(const std::string& region, const Eigen::Vector3d& front, bool open);
 
   const std::string& held() const { return held_; }
+  // What was perceived of the held object, and its pose then (upright at
+  // the perceived centre, turned by the perceived yaw).
+  const core::ObjectEvidence& heldEvidence() const { return held_evidence_; }
+  Eigen::Isometry3d heldPoseAtGrasp() const;
+  // The hand in the held object's frame.
+  const Eigen::Isometry3d& handInObject() const { return hand_in_object_; }
+  // Called with the name of each phase as it starts (approach, grasp, lift, ...).
+  void onPhase(std::function<void(const std::string&)> callback) { phase_ = std::move(callback); }
 
  private:
   void sync();
+  void phase(const std::string& name) const;
+  // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.
+  std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
+  Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
+  void chooseCarryPosture();
+  bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
+  Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
+                        size_t ik_only_from = std::numeric_limits<size_t>::max());
+  Outcome followArmPath(const std::vector<Eigen::VectorXd>& waypoints, double speed_fraction);
 
   MotionSettings settings_;
   GraspSettings grasps_;
@@ -68,8 +127,12 @@ class Manipulator {
   std::unique_ptr<MotionPlanner> planner_;
   std::mt19937 rng_;
   std::string held_;
+  core::ObjectEvidence held_evidence_;
   double held_height_ = 0;       // from the object's bottom to the hand site
   Eigen::Isometry3d grasp_hand_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d hand_in_object_ = Eigen::Isometry3d::Identity();
+  std::function<void(const std::string&)> phase_;
+  std::optional<Eigen::VectorXd> carry_posture_;  // how the arm holds what it carries while the base drives
 };
 
 }  // namespace grab_tamp::motion

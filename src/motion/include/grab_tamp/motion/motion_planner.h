@@ -44,10 +44,12 @@ class MotionPlanner {
   JointPath planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal);
   // From the mirror's base pose to `goal`, the arm as the mirror has it.
   BasePath planBase(const BasePose& goal, const BaseBounds& bounds);
+  // Whether the straight joint-space segments between the waypoints are
+  // free, checked every path_check_step.
+  bool denselyFree(const std::vector<Eigen::VectorXd>& path);
 
  private:
   JointPath planArmOnce(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanningSettings& settings);
-  bool denselyFree(const std::vector<Eigen::VectorXd>& path);
 
   KinematicModel& kinematics_;
   CollisionWorld& collisions_;

@@ -56,6 +56,8 @@ class SimWorld {
 
  private:
   std::vector<int> objectsIn(const RegionSpec& region);
+  // Puts the robot's joints named in the file at their positions, and holds them there.
+  void goHome(const std::string& path);
 
   SceneDomain domain_;
   Variant variant_;

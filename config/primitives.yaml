@@ -1,0 +1,32 @@
+# The motion primitives that execute each PDDL action (src/motion/primitives.h),
+# and which of the action's arguments (0-based positions) are the primitive's
+# object, target and region. SI units.
+motion:
+  pour_tilt: 1.5          # radians from upright while pouring
+  pour_clearance: 0.03    # the source's lowest rim point stays this far above the target's rim
+  stir_strokes: 2         # strokes to the inner floor
+  stir_above_floor: 0.004 # a stroke stops this close to the floor perception measured
+  hover: 0.05             # a free end waits this far above a rim before it goes in
+  fasten_turn: 1.5        # radians the wrist turns a tool on a screw head
+
+domains:
+  kitchen:
+    open-region: {primitive: open_region, region: 0}
+    close-region: {primitive: close_region, region: 0}
+    pour: {primitive: pour, object: 0, target: 2}            # (pour ?s ?x ?v ?ls ?lv)
+    stir: {primitive: stir, object: 0, target: 1}            # (stir ?u ?v ?lu ?lv)
+    insert-utensil: {primitive: insert, object: 0, target: 1}
+    serve: {primitive: place, object: 0, region: 3}          # (serve ?v ?p ?from ?place)
+  living_room:
+    navigate: {primitive: navigate, region: 1}               # (navigate ?from ?to)
+    pick: {primitive: pick, object: 0}
+    place-on-support: {primitive: place, object: 0, target: 1}
+  workshop:
+    navigate: {primitive: navigate, region: 1}
+    open-region: {primitive: open_region, region: 0}
+    close-region: {primitive: close_region, region: 0}
+    pick: {primitive: pick, object: 0}
+    place: {primitive: place, object: 0, region: 1}
+    insert-screw: {primitive: insert, object: 0, target: 1}  # (insert-screw ?s ?w ?l)
+    fasten: {primitive: fasten, object: 0, target: 1}        # (fasten ?t ?s ?w ?l)
+    return-tool: {primitive: place, object: 0, region: 1}    # (return-tool ?t ?l ?w)

@@ -1,0 +1,100 @@
+#pragma once
+// The plan's symbolic actions as motions. Each PDDL action of a domain is
+// bound (config/primitives.yaml) to one Primitive, chosen by name, and says
+// which of its arguments are the primitive's object, target and region:
+//   navigate  drive to where the region is in reach
+//   open_region, close_region  work a region's articulation from its front
+//   pick, place  (place: on a free spot of a region or on a target's support top)
+//   pour      tilt the object (a source) with its opening over the target's
+//   stir      strokes of the object's free end to the target's inner floor
+//   insert    lower the object's free end into the target and let go
+//   fasten    the object's (a tool's) free end onto the target's top, turned
+// An action that holds nothing at its start picks its object first; pour and
+// stir put the object back where it came from. What the executor knows of
+// the scene is its Belief: the perceived objects, updated as it moves them,
+// and the regions' geometry.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grab_tamp/core/document.h"
+#include "grab_tamp/motion/manipulator.h"
+
+namespace grab_tamp::motion {
+
+struct RegionInfo {
+  std::string id, kind;
+  Eigen::Vector3d floor = Eigen::Vector3d::Zero();  // centre of its floor or top, world frame
+  Eigen::Vector2d half_area = Eigen::Vector2d::Zero();  // half extents along x and y for placements
+  bool openable = false;
+};
+
+struct Belief {
+  std::map<std::string, core::ObjectEvidence> objects;
+  std::map<std::string, RegionInfo> regions;
+  // Case-insensitive lookups: PDDL names are lower case. nullptr when unknown.
+  core::ObjectEvidence* object(const std::string& name);
+  const RegionInfo* region(const std::string& name) const;
+};
+
+struct ActionBinding {
+  std::string primitive;
+  int object = -1, target = -1, region = -1;  // argument positions, -1 when unused
+};
+
+struct PrimitiveSettings {
+  double pour_tilt = 1.5;         // radians the source is tilted from upright
+  double pour_clearance = 0.03;   // its rim's lowest point this far above the target's rim
+  double stir_strokes = 2;
+  double stir_above_floor = 0.004;  // the stirrer's end comes this close to the inner floor
+  double hover = 0.05;            // a free end waits this far above a rim before it goes in
+  double fasten_turn = 1.5;       // radians the wrist turns a tool's tip on the screw head
+  std::map<std::string, std::map<std::string, ActionBinding>> domains;  // domain -> action -> binding
+
+  static PrimitiveSettings fromDocument(const core::Json& document, const std::string& source);
+  static PrimitiveSettings load(const std::string& path);
+};
+
+// What a primitive works with: the motions, the belief it reads and updates.
+struct PrimitiveContext {
+  Manipulator& manipulator;
+  Belief& belief;
+  const PrimitiveSettings& settings;
+};
+
+struct PrimitiveArgs {
+  core::ObjectEvidence* object = nullptr;
+  core::ObjectEvidence* target = nullptr;
+  const RegionInfo* region = nullptr;
+};
+
+class Primitive {
+ public:
+  virtual ~Primitive() = default;
+  virtual Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const = 0;
+};
+
+const std::vector<std::string>& knownPrimitives();
+// Throws MotionError for an unknown name.
+std::unique_ptr<Primitive> makePrimitive(const std::string& name);
+
+// Runs a domain's actions on the manipulator.
+class ActionExecutor {
+ public:
+  // Throws MotionError when the settings bind no actions for `domain`.
+  ActionExecutor(Manipulator& manipulator, Belief belief, const PrimitiveSettings& settings, const std::string& domain);
+
+  // A precondition failure names an unbound action, a missing argument or
+  // an object or region the belief does not know.
+  Outcome execute(const std::string& action, const std::vector<std::string>& args);
+  const Belief& belief() const { return belief_; }
+
+ private:
+  Manipulator& manipulator_;
+  Belief belief_;
+  const PrimitiveSettings& settings_;
+  std::map<std::string, std::pair<ActionBinding, std::unique_ptr<Primitive>>> actions_;
+};
+
+}  // namespace grab_tamp::motion

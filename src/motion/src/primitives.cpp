@@ -1,0 +1,408 @@
+#include "grab_tamp/motion/primitives.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grab_tamp/core/text.h"
+#include "grab_tamp/motion/motion_error.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+using core::FieldReader;
+using core::numberInRange;
+
+constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
+constexpr int kRolls = 36;            // turns about a stick's axis searched for a level hand
+constexpr double kElongated = 3.0;    // length over width beyond which the free end is an end, not the bottom
+constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
+constexpr double kSpotClearance = 0.02;
+
+Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
+
+std::string lowerCase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+Eigen::Vector3d centreOf(const core::ObjectEvidence& object) {
+  return {object.position[0], object.position[1], object.position[2]};
+}
+double heightOf(const core::ObjectEvidence& object) { return object.extents.height ? object.extents.height->value : 0.0; }
+double radiusOf(const core::ObjectEvidence& object) {
+  return object.extents.length ? object.extents.length->value / 2 : 0.0;
+}
+Eigen::Vector3d rimOf(const core::ObjectEvidence& object) {
+  return centreOf(object) + Eigen::Vector3d(0, 0, heightOf(object) / 2);
+}
+Eigen::Isometry3d poseAt(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = rotation;
+  pose.translation() = translation;
+  return pose;
+}
+Eigen::Matrix3d yawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+double headingTo(const Eigen::Vector3d& from, const Eigen::Vector3d& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+
+// Picks `object` unless the hand holds it already.
+Outcome holding(core::ObjectEvidence& object, Manipulator& manipulator) {
+  if (lowerCase(manipulator.held()) == lowerCase(object.id) ||
+      (!manipulator.held().empty() && manipulator.heldEvidence().id == object.id))
+    return {};
+  if (!manipulator.held().empty())
+    return failed(Failure::PreconditionNotMet, "the hand holds " + manipulator.held() + ", not " + object.id);
+  return manipulator.pick(object);
+}
+
+// The end of the held object that points away from the hand, in the
+// object's frame: the far end of an elongated object, the bottom otherwise.
+Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
+  const core::ObjectEvidence& held = manipulator.heldEvidence();
+  const double length = held.extents.length ? held.extents.length->value : 0.0;
+  const double width = held.extents.width ? held.extents.width->value : length;
+  if (length > kElongated * width) {
+    const double grasp_offset = manipulator.handInObject().translation().x();
+    return Eigen::Vector3d((grasp_offset >= 0 ? -1.0 : 1.0) * length / 2, 0, 0);
+  }
+  return Eigen::Vector3d(0, 0, -heightOf(held) / 2);
+}
+
+// Object poses whose free end points straight down and sits at each of
+// `points`. Turned about its own axis so that the hand's approach is as
+// level as it can be, pointing along `heading`: a hand holding a stick
+// upright from the side.
+std::vector<Eigen::Isometry3d> endDownPoses(const Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points,
+                                            double heading) {
+  const Eigen::Vector3d end = freeEnd(manipulator);
+  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(end.normalized(), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d approach = manipulator.handInObject().linear().col(0);  // in the object's frame
+  Eigen::Matrix3d best = down;
+  double best_tilt = 2.0;
+  for (int k = 0; k < kRolls; ++k) {
+    const Eigen::Matrix3d turned = Eigen::AngleAxisd(2 * M_PI * k / kRolls, Eigen::Vector3d::UnitZ()) * down;
+    const double tilt = std::abs((turned * approach).z());
+    if (tilt < best_tilt) best_tilt = tilt, best = turned;
+  }
+  const Eigen::Vector3d level = best * approach;
+  const Eigen::Matrix3d rotation = yawRotation(heading - std::atan2(level.y(), level.x())) * best;
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& point : points) poses.push_back(poseAt(rotation, point - rotation * end));
+  return poses;
+}
+
+// Carries the held object's free end to the first point from the first
+// heading that reaches every point, the robot's way first.
+Outcome carryEndDown(Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points,
+                     std::vector<Eigen::Isometry3d>& chosen) {
+  const Eigen::Vector3d from = manipulator.heldPoseAtGrasp().translation();
+  const double first = headingTo(from, points.front());
+  Outcome outcome = failed(Failure::IkFailure, "no heading reaches the held object's end to its target");
+  for (int k = 0; k < kDirections; ++k) {
+    chosen = endDownPoses(manipulator, points, first + (k % 2 ? 1 : -1) * ((k + 1) / 2) * (2 * M_PI / kDirections));
+    outcome = manipulator.carry({chosen.front()}, {chosen.begin() + 1, chosen.end()});
+    if (outcome || outcome.failure != Failure::IkFailure) return outcome;
+  }
+  return outcome;
+}
+
+class Navigate : public Primitive {
+ public:
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    Manipulator& m = context.manipulator;
+    Eigen::Isometry3d over = Eigen::Isometry3d::Identity();
+    over.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // hand pointing down
+    over.translation() = args.region->floor + Eigen::Vector3d(0, 0, context.settings.hover + 0.1);
+    const auto stand = m.standingPose({over}, 0.0);
+    if (!stand) return failed(Failure::IkFailure, "no standing pose reaches " + args.region->id);
+    return m.driveBase(*stand);
+  }
+};
+
+class Articulate : public Primitive {
+ public:
+  explicit Articulate(bool open) : open_(open) {}
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    if (!args.region->openable) return failed(Failure::PreconditionNotMet, args.region->id + " has nothing to open or close");
+    // The front: the side of the region's area nearest the robot's side of the room (-x: the counter's front).
+    const Eigen::Vector3d front = args.region->floor + Eigen::Vector3d(-args.region->half_area.x(), 0, 0.05);
+    return context.manipulator.articulate(args.region->id, front, open_);
+  }
+
+ private:
+  bool open_;
+};
+
+class Pick : public Primitive {
+ public:
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    return holding(*args.object, context.manipulator);
+  }
+};
+
+// A free spot for `object` on the region's area, as far from the other
+// objects the belief places there as the grid allows; nullopt when none clears them.
+std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::ObjectEvidence& object, const Belief& belief) {
+  const double radius = radiusOf(object);
+  std::optional<Eigen::Vector3d> best;
+  double best_clearance = kSpotClearance;
+  for (double dx = -region.half_area.x() + radius; dx <= region.half_area.x() - radius + 1e-9; dx += kSpotStep)
+    for (double dy = -region.half_area.y() + radius; dy <= region.half_area.y() - radius + 1e-9; dy += kSpotStep) {
+      const Eigen::Vector3d spot = region.floor + Eigen::Vector3d(dx, dy, 0);
+      double clearance = 1.0 - 1e-3 * std::hypot(dx, dy);  // alone on the region, the centre wins
+      for (const auto& [id, other] : belief.objects) {
+        if (id == object.id || lowerCase(other.region) != lowerCase(region.id)) continue;
+        const double gap = (centreOf(other) - spot).head<2>().norm() - radiusOf(other) - radius;
+        clearance = std::min(clearance, gap);
+      }
+      if (clearance > best_clearance) best_clearance = clearance, best = spot;
+    }
+  return best;
+}
+
+class Place : public Primitive {
+ public:
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    Manipulator& m = context.manipulator;
+    if (Outcome held = holding(*args.object, m); !held) return held;
+    Eigen::Vector3d bottom;
+    if (args.target) {  // on an object's support top
+      if (!args.target->support.height) return failed(Failure::PreconditionNotMet, args.target->id + " has no support top");
+      bottom = centreOf(*args.target);
+      bottom.z() = args.target->support.height->value;
+    } else {
+      const auto spot = freeSpot(*args.region, *args.object, context.belief);
+      if (!spot) return failed(Failure::PreconditionNotMet, args.region->id + " has no free spot for " + args.object->id);
+      bottom = *spot;
+    }
+    // The hand sits over the grasp point, not necessarily over the object's centre.
+    const Eigen::Vector3d grasp_offset = m.heldPoseAtGrasp().linear() * m.handInObject().translation();
+    const Outcome placed = m.place(bottom + Eigen::Vector3d(grasp_offset.x(), grasp_offset.y(), 0));
+    if (placed) {
+      args.object->position = {bottom.x(), bottom.y(), bottom.z() + heightOf(*args.object) / 2};
+      args.object->region = args.region ? args.region->id : args.target->region;
+    }
+    return placed;
+  }
+};
+
+class Pour : public Primitive {
+ public:
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    Manipulator& m = context.manipulator;
+    if (Outcome held = holding(*args.object, m); !held) return held;
+    const core::ObjectEvidence& source = m.heldEvidence();
+    const double tilt = context.settings.pour_tilt, height = heightOf(source);
+    const Eigen::Vector3d spout = rimOf(*args.target) +
+                                  Eigen::Vector3d(0, 0, radiusOf(source) * std::sin(tilt) + context.settings.pour_clearance);
+    const Eigen::Matrix3d upright = m.heldPoseAtGrasp().linear();
+    // Tilting about the hand's approach is a turn of the wrist: try the two
+    // directions that makes first, then headings all round.
+    Eigen::Vector3d approach = (m.heldPoseAtGrasp() * m.handInObject()).linear().col(0);
+    approach.z() = 0;
+    const Eigen::Vector3d roll = approach.normalized().cross(Eigen::Vector3d::UnitZ());
+    std::vector<double> headings{std::atan2(roll.y(), roll.x()), std::atan2(-roll.y(), -roll.x())};
+    for (int k = 1; k < kDirections; k += 2) headings.push_back(headings.front() + M_PI * k / (kDirections / 2));
+    Outcome outcome = failed(Failure::IkFailure, "no heading tilts " + source.id + " over " + args.target->id);
+    for (size_t k = 0; k < headings.size() && outcome.failure == Failure::IkFailure; ++k) {
+      const double heading = headings[k];
+      const Eigen::Vector3d towards(std::cos(heading), std::sin(heading), 0.0);
+      const Eigen::Matrix3d tilted = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitZ().cross(towards)).toRotationMatrix() * upright;
+      const Eigen::Vector3d centre = spout - tilted * Eigen::Vector3d(0, 0, height / 2);
+      // Straight in joint space from the lifted source: the tilt grows on the way and passes the
+      // pouring angle only over the target.
+      outcome = m.carry({poseAt(tilted, centre)});
+    }
+    if (!outcome) return outcome;
+    return m.placeBack();
+  }
+};
+
+// Strokes (stir) or a single insertion (insert) of the held object's free
+// end into the target vessel, down to its inner floor.
+class IntoVessel : public Primitive {
+ public:
+  explicit IntoVessel(bool stir) : stir_(stir) {}
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    Manipulator& m = context.manipulator;
+    if (Outcome held = holding(*args.object, m); !held) return held;
+    const core::ObjectEvidence& vessel = *args.target;
+    const Eigen::Vector3d rim = rimOf(vessel);
+    const double depth = vessel.cavity.inner_depth ? vessel.cavity.inner_depth->value : heightOf(vessel) * 0.8;
+    const Eigen::Vector3d above = rim + Eigen::Vector3d(0, 0, context.settings.hover);
+    const Eigen::Vector3d floor = rim - Eigen::Vector3d(0, 0, depth - context.settings.stir_above_floor);
+    std::vector<Eigen::Isometry3d> poses;
+    if (Outcome over = carryEndDown(m, {above, floor}, poses); !over) return over;
+    const Eigen::Isometry3d hover = poses.front();
+    const int strokes = stir_ ? static_cast<int>(context.settings.stir_strokes) : 1;
+    for (int stroke = 0; stroke < strokes; ++stroke) {
+      if (Outcome down = m.stroke(poseAt(hover.linear(), floor - hover.linear() * freeEnd(m))); !down) return down;
+      if (!stir_) break;
+      if (Outcome up = m.stroke(hover); !up) return up;
+    }
+    if (stir_) return m.placeBack();
+    const Outcome released = m.release(0.0);
+    if (released) {
+      args.object->position = {rim.x(), rim.y(), rim.z()};
+      args.object->region = "in " + vessel.id;  // travels with the vessel, on no region's surface
+    }
+    return released;
+  }
+
+ private:
+  bool stir_;
+};
+
+class Fasten : public Primitive {
+ public:
+  Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
+    Manipulator& m = context.manipulator;
+    if (Outcome held = holding(*args.object, m); !held) return held;
+    const Eigen::Vector3d head = rimOf(*args.target);
+    std::vector<Eigen::Isometry3d> poses;
+    if (Outcome over = carryEndDown(m, {head + Eigen::Vector3d(0, 0, context.settings.hover), head}, poses); !over)
+      return over;
+    const Eigen::Isometry3d on = poseAt(poses.front().linear(), head - poses.front().linear() * freeEnd(m));
+    if (Outcome down = m.stroke(on); !down) return down;
+    const Eigen::Matrix3d turned =
+        Eigen::AngleAxisd(context.settings.fasten_turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * on.linear();
+    if (Outcome turn = m.stroke(poseAt(turned, head - turned * freeEnd(m))); !turn) return turn;
+    return m.stroke(poseAt(turned, head + Eigen::Vector3d(0, 0, context.settings.hover) - turned * freeEnd(m)));
+  }
+};
+
+struct Requirement {
+  bool object = false, target = false, region = false;
+};
+
+Requirement requirementOf(const std::string& primitive) {
+  if (primitive == "navigate" || primitive == "open_region" || primitive == "close_region") return {false, false, true};
+  if (primitive == "pick") return {true, false, false};
+  if (primitive == "place") return {true, false, false};  // and a target or a region
+  return {true, true, false};
+}
+
+ActionBinding readBinding(const FieldReader& r, const std::string& path) {
+  ActionBinding binding;
+  r.rejectUnknownKeys({"primitive", "object", "target", "region"});
+  binding.primitive = r.requiredString("primitive");
+  const auto& known = knownPrimitives();
+  if (!binding.primitive.empty() && std::find(known.begin(), known.end(), binding.primitive) == known.end())
+    r.diagnostics().add(core::childPath(path, "primitive"),
+                        "unknown primitive '" + binding.primitive + "' (expected " + core::joined(known) + ")");
+  const auto position = [&](const std::string& key) {
+    const auto value = r.optionalInteger(key);
+    if (value && (*value < 0 || *value > 16)) r.diagnostics().add(core::childPath(path, key), "must be an argument position 0-16");
+    return value ? static_cast<int>(*value) : -1;
+  };
+  binding.object = position("object");
+  binding.target = position("target");
+  binding.region = position("region");
+  const Requirement needs = requirementOf(binding.primitive);
+  if (needs.object && binding.object < 0) r.diagnostics().add(path, "primitive " + binding.primitive + " needs an object position");
+  if (needs.target && binding.target < 0) r.diagnostics().add(path, "primitive " + binding.primitive + " needs a target position");
+  if (needs.region && binding.region < 0) r.diagnostics().add(path, "primitive " + binding.primitive + " needs a region position");
+  if (binding.primitive == "place" && binding.target < 0 && binding.region < 0)
+    r.diagnostics().add(path, "primitive place needs a target or a region position");
+  return binding;
+}
+
+}  // namespace
+
+core::ObjectEvidence* Belief::object(const std::string& name) {
+  for (auto& [id, evidence] : objects)
+    if (lowerCase(id) == lowerCase(name)) return &evidence;
+  return nullptr;
+}
+
+const RegionInfo* Belief::region(const std::string& name) const {
+  for (const auto& [id, info] : regions)
+    if (lowerCase(id) == lowerCase(name)) return &info;
+  return nullptr;
+}
+
+const std::vector<std::string>& knownPrimitives() {
+  static const std::vector<std::string> kPrimitives{"navigate", "open_region", "close_region", "pick", "place",
+                                                    "pour",     "stir",        "insert",       "fasten"};
+  return kPrimitives;
+}
+
+std::unique_ptr<Primitive> makePrimitive(const std::string& name) {
+  if (name == "navigate") return std::make_unique<Navigate>();
+  if (name == "open_region") return std::make_unique<Articulate>(true);
+  if (name == "close_region") return std::make_unique<Articulate>(false);
+  if (name == "pick") return std::make_unique<Pick>();
+  if (name == "place") return std::make_unique<Place>();
+  if (name == "pour") return std::make_unique<Pour>();
+  if (name == "stir") return std::make_unique<IntoVessel>(true);
+  if (name == "insert") return std::make_unique<IntoVessel>(false);
+  if (name == "fasten") return std::make_unique<Fasten>();
+  throw MotionError("unknown primitive '" + name + "' (expected " + core::joined(knownPrimitives()) + ")");
+}
+
+PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, const std::string& source) {
+  core::Diagnostics diagnostics(source);
+  FieldReader root(document, "", diagnostics);
+  if (!root.isObject()) diagnostics.add("", "must be a map");
+  diagnostics.throwIfAny();
+  root.rejectUnknownKeys({"motion", "domains"});
+  PrimitiveSettings s;
+  core::readSection(root, "motion", {"pour_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover", "fasten_turn"},
+                    [&](const FieldReader& r) {
+                      s.pour_tilt = numberInRange(r, "pour_tilt", 0.5, 3.0);
+                      s.pour_clearance = numberInRange(r, "pour_clearance", 0, 0.2);
+                      s.stir_strokes = numberInRange(r, "stir_strokes", 1, 20);
+                      s.stir_above_floor = numberInRange(r, "stir_above_floor", 0, 0.05);
+                      s.hover = numberInRange(r, "hover", 0.01, 0.3);
+                      s.fasten_turn = numberInRange(r, "fasten_turn", 0, 6.3);
+                    });
+  const core::Json* domains = document.contains("domains") ? &document["domains"] : nullptr;
+  if (!domains || !domains->is_object() || domains->empty()) diagnostics.add("domains", "must map each domain to its actions' bindings");
+  else
+    for (const auto& [domain, actions] : domains->items()) {
+      const std::string domain_path = core::childPath("domains", domain);
+      if (!actions.is_object()) {
+        diagnostics.add(domain_path, "must map action names to bindings");
+        continue;
+      }
+      for (const auto& [action, binding] : actions.items()) {
+        const std::string path = core::childPath(domain_path, action);
+        FieldReader reader(binding, path, diagnostics);
+        if (!reader.isObject()) diagnostics.add(path, "must be a map with a primitive and argument positions");
+        else s.domains[domain][action] = readBinding(reader, path);
+      }
+    }
+  diagnostics.throwIfAny();
+  return s;
+}
+
+PrimitiveSettings PrimitiveSettings::load(const std::string& path) { return fromDocument(core::loadDocument(path), path); }
+
+ActionExecutor::ActionExecutor(Manipulator& manipulator, Belief belief, const PrimitiveSettings& settings,
+                               const std::string& domain)
+    : manipulator_(manipulator), belief_(std::move(belief)), settings_(settings) {
+  const auto found = settings.domains.find(domain);
+  if (found == settings.domains.end()) throw MotionError("the primitives bind no actions for domain '" + domain + "'");
+  for (const auto& [action, binding] : found->second) actions_[lowerCase(action)] = {binding, makePrimitive(binding.primitive)};
+}
+
+Outcome ActionExecutor::execute(const std::string& action, const std::vector<std::string>& args) {
+  const auto found = actions_.find(lowerCase(action));
+  if (found == actions_.end()) return failed(Failure::PreconditionNotMet, "no primitive executes action '" + action + "'");
+  const ActionBinding& binding = found->second.first;
+  const auto argument = [&](int position) -> const std::string* {
+    return position >= 0 && position < static_cast<int>(args.size()) ? &args[position] : nullptr;
+  };
+  PrimitiveArgs resolved;
+  std::string missing;
+  if (const std::string* name = argument(binding.object); binding.object >= 0 && !(name && (resolved.object = belief_.object(*name))))
+    missing = name ? "object " + *name + " is not in the belief" : "argument " + std::to_string(binding.object) + " is missing";
+  if (const std::string* name = argument(binding.target); binding.target >= 0 && !(name && (resolved.target = belief_.object(*name))))
+    missing = name ? "object " + *name + " is not in the belief" : "argument " + std::to_string(binding.target) + " is missing";
+  if (const std::string* name = argument(binding.region); binding.region >= 0 && !(name && (resolved.region = belief_.region(*name))))
+    missing = name ? "region " + *name + " is not known" : "argument " + std::to_string(binding.region) + " is missing";
+  if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
+  PrimitiveContext context{manipulator_, belief_, settings_};
+  return found->second.second->run(resolved, context);
+}
+
+}  // namespace grab_tamp::motion

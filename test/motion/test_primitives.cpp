@@ -1,0 +1,114 @@
+// The action primitives in the simulated Kitchen, on what perception made
+// of the rendered views; the process model (the evaluator's) decides whether
+// a pour or a stir happened, and the goal checker whether a dish is served.
+#include <gtest/gtest.h>
+
+#include "grab_tamp/motion/motion_error.h"
+#include "grab_tamp/sim/goal_checker.h"
+#include "motion/sim_controller.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+const std::vector<std::string> kKitchenLabels{"cup", "mug", "bowl", "spoon", "stirrer", "coffee jar", "pitcher", "pot"};
+
+// The perceived id of the object nearest the given point, as a plan names it.
+std::string perceivedNear(const Belief& belief, const std::string& label, double x, double y) {
+  std::string best;
+  double distance = 0.1;
+  for (const auto& [id, object] : belief.objects)
+    if (object.label == label && std::hypot(object.position[0] - x, object.position[1] - y) < distance)
+      distance = std::hypot(object.position[0] - x, object.position[1] - y), best = id;
+  EXPECT_FALSE(best.empty()) << "perception saw no " << label << " near (" << x << ", " << y << ")";
+  return best;
+}
+
+class KitchenPrimitives : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { ompl::RNG::setSeed(11); }  // before the first planner: the same motions every run
+
+  KitchenPrimitives()
+      : world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2),
+        process(world, sim::ProcessSettings::load(GRAB_TAMP_SCENES_DIR "/process.yaml")), controller(world, &process),
+        primitives(PrimitiveSettings::load(GRAB_TAMP_CONFIG_DIR "/primitives.yaml")),
+        manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3) {
+    world.openRegion("D1");  // inspected, as the coordinator leaves it
+  }
+
+  ActionExecutor executor() { return ActionExecutor(manipulator, test::perceivedBelief(world, kKitchenLabels, 5), primitives, "kitchen"); }
+
+  sim::SimWorld world;
+  sim::ProcessModel process;
+  test::SimController controller;
+  PrimitiveSettings primitives;
+  Manipulator manipulator;
+};
+
+void expectSucceeded(const Outcome& outcome) { EXPECT_TRUE(outcome) << toString(outcome.failure) << ": " << outcome.detail; }
+
+TEST_F(KitchenPrimitives, PouringThePitcherIntoTheCupGivesTheCupWater) {
+  ActionExecutor run = executor();
+  const std::string pitcher = perceivedNear(run.belief(), "pitcher", 1.0, 0.55);
+  const std::string cup = perceivedNear(run.belief(), "cup", 1.0, -0.7);
+  expectSucceeded(run.execute("pour", {pitcher, "water", cup, "countertop", "countertop"}));
+  EXPECT_TRUE(process.state("cup_a").contents.count("water"));
+  EXPECT_FALSE(process.state("mug_b").contents.count("water")) << "it poured into the mug as well";
+  EXPECT_TRUE(world.held().empty());
+}
+
+TEST_F(KitchenPrimitives, StirringTheCupWithTheStirrerFromTheDrawerStirsIt) {
+  ActionExecutor run = executor();
+  const std::string stirrer = perceivedNear(run.belief(), "stirrer", 0.79, -0.5);
+  const std::string cup = perceivedNear(run.belief(), "cup", 1.0, -0.7);
+  expectSucceeded(run.execute("stir", {stirrer, cup, "d1", "countertop"}));
+  EXPECT_TRUE(process.state("cup_a").stirred);
+  EXPECT_TRUE(world.held().empty());
+}
+
+TEST_F(KitchenPrimitives, AServedBowlWithItsSpoonMeetsTheGoalAtItsPlace) {
+  ActionExecutor run = executor();
+  const std::string bowl = perceivedNear(run.belief(), "bowl", 1.0, -0.2);
+  const std::string spoon = perceivedNear(run.belief(), "spoon", 0.65, -0.5);
+  expectSucceeded(run.execute("serve", {bowl, "person_1", "countertop", "place_1"}));
+  expectSucceeded(run.execute("insert-utensil", {spoon, bowl, "d1", "place_1"}));
+  world.step(1.0);
+  const auto goals = sim::checkGoals(world, process, 0.6);
+  ASSERT_EQ(goals.size(), 4u);
+  // Goal 3: a bowl with a utensil that fits at place_1; it holds no soup yet.
+  EXPECT_NE(goals[2].detail.find("no object"), std::string::npos);
+  EXPECT_FALSE(goals[2].satisfied);
+  // The bowl rests at place_1 with the spoon in it, as the evaluator sees it.
+  const int body = mj_name2id(world.model(), mjOBJ_BODY, "bowl_small");
+  const double* site = world.data()->site_xpos + 3 * mj_name2id(world.model(), mjOBJ_SITE, "region_place_1");
+  EXPECT_NEAR(world.data()->xpos[3 * body], site[0], 0.05);
+  EXPECT_NEAR(world.data()->xpos[3 * body + 1], site[1], 0.05);
+}
+
+TEST(Primitives, BadBindingsAreNamedByPath) {
+  const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_clearance": 0.03, "stir_strokes": 2,
+      "stir_above_floor": 0.004, "hover": 0.05, "fasten_turn": 1.5},
+      "domains": {"kitchen": {"pour": {"primitive": "pour", "object": 0},
+                              "serve": {"primitive": "teleport", "object": 0}}}})");
+  try {
+    PrimitiveSettings::fromDocument(bad, "primitives.yaml");
+    FAIL() << "bad bindings were accepted";
+  } catch (const core::InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("domains.kitchen.pour: primitive pour needs a target position"), std::string::npos) << message;
+    EXPECT_NE(message.find("domains.kitchen.serve.primitive: unknown primitive 'teleport'"), std::string::npos) << message;
+  }
+}
+
+TEST_F(KitchenPrimitives, UnknownActionsAndObjectsArePreconditionFailures) {
+  ActionExecutor run(manipulator, Belief{{}, test::regionsOf(world)}, primitives, "kitchen");
+  const Outcome unbound = run.execute("juggle", {"cup_1"});
+  EXPECT_EQ(unbound.failure, Failure::PreconditionNotMet);
+  EXPECT_NE(unbound.detail.find("no primitive executes action 'juggle'"), std::string::npos);
+  const Outcome unknown = run.execute("serve", {"cup_7", "person_1", "countertop", "place_1"});
+  EXPECT_EQ(unknown.failure, Failure::PreconditionNotMet);
+  EXPECT_NE(unknown.detail.find("object cup_7 is not in the belief"), std::string::npos) << unknown.detail;
+  EXPECT_THROW(ActionExecutor(manipulator, Belief{}, primitives, "garden"), MotionError);
+}
+
+}  // namespace
+}  // namespace grab_tamp::motion
