@@ -109,6 +109,12 @@ target_link_libraries(test_perception_nodes ${catkin_LIBRARIES} ${GTEST_LIBRARIE
 target_include_directories(test_perception_nodes PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_perception_nodes sim_bridge_node perception_node observed_graph_node ${PROJECT_NAME}_generate_messages_cpp)
 
+add_rostest_gtest(test_motion_executor_node ros/motion_executor.test ros/test_motion_executor_node.cpp)
+target_link_libraries(test_motion_executor_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_include_directories(test_motion_executor_node PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_motion_executor_node sim_bridge_node perception_node observed_graph_node motion_executor_node
+                 ${PROJECT_NAME}_generate_messages_cpp)
+
 # Motion on the real Kitchen model: kinematics, FCL, OMPL, timing.
 catkin_add_gtest(test_motion motion/test_motion.cpp)
 target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LIBRARIES})

@@ -3,7 +3,8 @@
 // per scene camera, /camera/<view>/{rgb,depth,segmentation}/image_raw and
 // camera_info, with latched /camera/instance_labels for the segmentation
 // (the sim detector's input). Services ~reset,
-// ~inspect_region and ~goal_status (evaluation only); actions ~arm and
+// ~inspect_region, ~world_state (qpos, for the motion executor's collision
+// world) and ~goal_status (evaluation only); actions ~arm and
 // ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
 // ~publish_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
@@ -19,6 +20,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <grab_tamp/FollowJointTrajectoryAction.h>
+#include <grab_tamp/GetWorldState.h>
 #include <grab_tamp/GoalStatus.h>
 #include <grab_tamp/GripperAction.h>
 #include <grab_tamp/InspectRegion.h>
@@ -37,6 +39,7 @@ namespace {
 using namespace grab_tamp;
 
 constexpr double kControlPeriod = 0.02;  // seconds of sim time per published state
+constexpr double kSettleSeconds = 0.4;   // sim time a trajectory holds its last point before it succeeds
 
 struct Settings {
   std::string scenes_dir, domain, variant, process_config;
@@ -124,6 +127,7 @@ class SimBridge {
     services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
     services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
     services_.push_back(private_nh.advertiseService("goal_status", &SimBridge::goalStatus, this));
+    services_.push_back(private_nh.advertiseService("world_state", &SimBridge::worldState, this));
     arm_.start();
     base_.start();
     gripper_.start();
@@ -157,6 +161,7 @@ class SimBridge {
     world_ = std::make_unique<sim::SimWorld>(settings_.scenes_dir, settings_.domain, variant, seed, settings_.image_width,
                                              settings_.image_height);
     process_ = std::make_unique<sim::ProcessModel>(*world_, process_settings_);
+    seed_ = seed;
     depth_noise_.seed(seed);
     publishCameraFrames();
     publishInstanceLabels();
@@ -282,6 +287,15 @@ class SimBridge {
     return true;
   }
 
+  bool worldState(GetWorldState::Request&, GetWorldState::Response& response) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    response.qpos.assign(world_->data()->qpos, world_->data()->qpos + world_->model()->nq);
+    response.variant = world_->variant().id;
+    response.seed = seed_;
+    response.success = true;
+    return true;
+  }
+
   bool goalStatus(GoalStatus::Request&, GoalStatus::Response& response) {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
@@ -346,8 +360,24 @@ class SimBridge {
       from = point.positions;
       previous_time = point.time_from_start.toSec();
     }
+    waitSimTime(kSettleSeconds);  // the position actuators catch up with the last point
     result.success = true;
     server.setSucceeded(result);
+  }
+
+  void waitSimTime(double seconds) {
+    double until = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      until = world_->data()->time + seconds;
+    }
+    while (ros::ok()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (world_->data()->time >= until) return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
   }
 
   // Opens or closes the fingers; an object between the closed pads is welded to the hand.
@@ -356,8 +386,8 @@ class SimBridge {
     double until = 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (goal->width > 0.01) world_->detach();
-      world_->setJointTargets({"finger_left", "finger_right"}, {goal->width / 2, goal->width / 2});
+      if (!goal->grasp) world_->detach();
+      world_->setFingerOpening(goal->width);
       until = world_->data()->time + 0.5;
     }
     while (ros::ok()) {
@@ -365,7 +395,7 @@ class SimBridge {
         std::lock_guard<std::mutex> lock(mutex_);
         if (world_->data()->time >= until) {
           const std::string object = world_->objectBetweenFingers();
-          if (!object.empty() && goal->width <= 0.01) world_->attach(object);
+          if (!object.empty() && goal->grasp) world_->attach(object);
           for (const auto& [id, state] : process_->states()) process_->setHeld(id, id == world_->held());
           result.reached = true;
           result.grasped = !world_->held().empty();
@@ -383,6 +413,7 @@ class SimBridge {
   std::mutex mutex_;
   std::unique_ptr<sim::SimWorld> world_;
   std::unique_ptr<sim::ProcessModel> process_;
+  unsigned seed_ = 0;
   ros::Publisher clock_, joints_, instance_labels_;
   std::vector<ros::Publisher> rgb_, depth_, info_, segmentation_;
   std::mt19937 depth_noise_;

@@ -59,7 +59,7 @@ class SimController : public motion::Controller {
     }
   }
   void fingers(double width) {
-    world_.setJointTargets({"finger_left", "finger_right"}, {width / 2, width / 2});
+    world_.setFingerOpening(width);
     step(kFingerTime);
   }
   void follow(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) {
@@ -87,21 +87,34 @@ inline std::map<std::string, motion::RegionInfo> regionsOf(const sim::SimWorld& 
   return regions;
 }
 
-// What perception makes of the three views now: objects with ids and regions.
-inline motion::Belief perceivedBelief(sim::SimWorld& world, const std::vector<std::string>& labels, unsigned seed) {
+struct PerceivedScene {
+  core::ObservedGraph graph;  // what the observed-graph server would hold
+  motion::Belief belief;      // the same objects, with the regions' geometry
+};
+
+// What perception makes of the three views now. Open surfaces and the
+// regions named in `inspected` count as inspected.
+inline PerceivedScene perceiveScene(sim::SimWorld& world, const std::vector<std::string>& labels, unsigned seed,
+                                    const std::vector<std::string>& inspected = {}) {
   const auto settings = perception::PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
   perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, seed));
   std::mt19937 noise(seed);
-  core::ObservedGraph graph;
+  PerceivedScene scene;
   std::vector<core::RegionVolume> volumes;
-  for (const auto& spec : world.domain().regions)
+  for (const auto& spec : world.domain().regions) {
     volumes.push_back(spec.volumeAt(world.data()->site_xpos + 3 * sim::requireId(world.model(), mjOBJ_SITE, spec.site)));
-  perception::updateGraph(graph, pipeline.observe(sensorFrames(world, 0.001, noise), labels), volumes, "",
+    const bool seen = spec.joint.empty() || std::find(inspected.begin(), inspected.end(), spec.id) != inspected.end();
+    scene.graph.addRegion({spec.id, spec.kind, seen, {}});
+  }
+  perception::updateGraph(scene.graph, pipeline.observe(sensorFrames(world, 0.001, noise), labels), volumes, "",
                           settings.association);
-  motion::Belief belief;
-  for (const auto& object : graph.objects()) belief.objects[object.id] = object;
-  belief.regions = regionsOf(world);
-  return belief;
+  for (const auto& object : scene.graph.objects()) scene.belief.objects[object.id] = object;
+  scene.belief.regions = regionsOf(world);
+  return scene;
+}
+
+inline motion::Belief perceivedBelief(sim::SimWorld& world, const std::vector<std::string>& labels, unsigned seed) {
+  return perceiveScene(world, labels, seed).belief;
 }
 
 }  // namespace grab_tamp::test

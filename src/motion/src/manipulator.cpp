@@ -1,15 +1,20 @@
 #include "grab_tamp/motion/manipulator.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace grab_tamp::motion {
 namespace {
 
 constexpr double kStraightStep = 0.01;  // metres between IK steps of a straight hand motion
+constexpr double kMaxStraightJump = 0.2;  // radians any joint may turn between two of them
 constexpr double kLift = 0.12;          // how high a picked object is lifted
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
 constexpr int kStandingSamples = 120;
+constexpr int kStandAttempts = 3;
+constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
+constexpr double kEscape = 0.05;        // how far the hand rises out of a start in collision      // stands chosen again after the base stopped off its goal
 constexpr int kFreeIkAttempts = 3;
 const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame      // IK from the given seed, the rest posture, a random one
 // The fingers close this far under the perceived width: they press the
@@ -69,12 +74,25 @@ std::optional<Eigen::VectorXd> Manipulator::freeIk(const Eigen::Isometry3d& hand
   return std::nullopt;
 }
 
+// Not at the edge of the arm's reach, where the arm is stretched straight
+// and straight hand motions stall: the pose a little further out is
+// reachable too.
+bool Manipulator::withinReach(const Eigen::Isometry3d& pose) {
+  const BasePose base = kinematics_->base();
+  Eigen::Vector3d out = pose.translation() - Eigen::Vector3d(base.x, base.y, pose.translation().z());
+  if (out.norm() < 1e-6) return true;
+  Eigen::Isometry3d further = pose;
+  further.translation() += kReachMargin * out.normalized();
+  return kinematics_->solveIk(further, kinematics_->restPosture(), settings_.ik, rng_).has_value();
+}
+
 bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
   bool reachable = true;
   for (size_t i = 0; i < poses.size() && reachable; ++i) {
     if (checks.zone && i == checks.zone->from_pose) collisions_->ignoreObjectsIn(checks.zone->centre, checks.zone->half_extents);
     reachable = i < checks.ik_only_from ? freeIk(poses[i], kinematics_->restPosture()).has_value()
                                         : kinematics_->solveIk(poses[i], kinematics_->restPosture(), settings_.ik, rng_).has_value();
+    reachable = reachable && withinReach(poses[i]);
   }
   if (checks.zone) collisions_->stopIgnoring();
   return reachable;
@@ -147,9 +165,19 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
 
 Outcome Manipulator::moveArmTo(const Eigen::VectorXd& goal) {
   sync();
-  const Eigen::VectorXd start = kinematics_->arm();
+  // Pushed by a contact, a joint may stand a hair past its limit: the planner starts from within.
+  const Eigen::VectorXd start = kinematics_->arm().cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
   if ((goal - start).cwiseAbs().maxCoeff() < kCloseEnough) return {};
-  const JointPath path = planner_->planArm(start, goal);
+  JointPath path = planner_->planArm(start, goal);
+  if (path.status == PlanStatus::StartInCollision && !escaping_) {
+    // Left within the margin of something (a rim just let go of): up and out first.
+    escaping_ = true;
+    Eigen::Isometry3d up = kinematics_->handPose(start);
+    up.translation().z() += kEscape;
+    const Outcome escaped = moveHandStraight(up);
+    escaping_ = false;
+    if (escaped) return moveArmTo(goal);
+  }
   if (path.status != PlanStatus::Solved)
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,
                   std::string("arm: ") + toString(path.status) + " " + path.detail);
@@ -181,27 +209,50 @@ Outcome Manipulator::moveArmToPose(const Eigen::Isometry3d& hand) {
   return moveArmDirect(*q);
 }
 
+Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+  sync();
+  // The configuration at `from` is solved from one at `to` (which may touch
+  // what the hand reaches for): the straight motion between them then stays
+  // in one branch of the arm's solutions.
+  const auto end = kinematics_->solveIk(to, kinematics_->arm(), settings_.ik, rng_);
+  if (!end) return moveArmToPose(from);
+  IkSettings continuous = settings_.ik;
+  continuous.restarts = 0;
+  const auto start = kinematics_->solveIk(from, *end, continuous, rng_);
+  if (!start || collisions_->armInCollision(*start)) return moveArmToPose(from);
+  return moveArmDirect(*start);
+}
+
 Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
   sync();
   std::vector<Eigen::VectorXd> waypoints{kinematics_->arm()};
   const Eigen::Isometry3d from = kinematics_->handPose(waypoints.back());
   const double length = (to.translation() - from.translation()).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / kStraightStep)));
+  IkSettings continuous = settings_.ik;
+  continuous.restarts = 0;  // each step from the last: a random restart would be a jump of the arm
   for (int k = 1; k <= steps; ++k) {
     Eigen::Isometry3d target = to;
     target.translation() = from.translation() + (to.translation() - from.translation()) * (static_cast<double>(k) / steps);
-    const auto q = kinematics_->solveIk(target, waypoints.back(), settings_.ik, rng_);
-    if (!q) return failed(Failure::IkFailure, "a straight hand motion leaves the arm's reach");
+    const auto q = kinematics_->solveIk(target, waypoints.back(), continuous, rng_);
+    if (!q || (*q - waypoints.back()).cwiseAbs().maxCoeff() > kMaxStraightJump)
+      return failed(Failure::IkFailure, "a straight hand motion leaves the arm's reach");
     waypoints.push_back(*q);
   }
   return followArmPath(waypoints, 0.5);
 }
 
 Outcome Manipulator::standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading, size_t ik_only_from) {
-  const auto stand = standingPose(hands, heading, {nullptr, ik_only_from});
-  if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the motion's hand poses");
-  if (Outcome driven = driveBase(*stand); !driven) return driven;
-  return moveArmToPose(hands.front());
+  // The base stops a little off its goal; where that leaves the first pose
+  // out of reach, the stand is chosen again from where it stopped.
+  Outcome reached = failed(Failure::IkFailure, "no standing pose reaches the motion's hand poses");
+  for (int attempt = 0; attempt < kStandAttempts && reached.failure == Failure::IkFailure; ++attempt) {
+    const auto stand = standingPose(hands, heading, {nullptr, ik_only_from});
+    if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the motion's hand poses");
+    if (Outcome driven = driveBase(*stand); !driven) return driven;
+    reached = moveArmToPose(hands.front());
+  }
+  return reached;
 }
 
 Outcome Manipulator::pick(const core::ObjectEvidence& object) {
@@ -233,7 +284,7 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     if (Outcome driven = driveBase(*stand); !driven) return driven;
     // Where the base stopped, a little off its goal, this candidate may no
     // longer be free: the next one is tried from here.
-    if (Outcome reached = moveArmToPose(grasp.pregrasp); !reached) {
+    if (Outcome reached = moveArmBeforeStraight(grasp.pregrasp, grasp.hand); !reached) {
       last = reached;
       continue;
     }
@@ -241,7 +292,13 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     if (Outcome in = moveHandStraight(grasp.hand); !in) return in;
     phase("grasp");
     held_ = controller_.close(std::max(0.0, grasp.width - kSqueeze));
-    if (held_.empty()) return failed(Failure::GraspLost, "the fingers closed on nothing at " + object.id);
+    if (held_.empty()) {
+      const Eigen::Vector3d at = grasp.hand.translation();
+      char where[96];
+      std::snprintf(where, sizeof where, " (hand at %.3f %.3f %.3f, closing to %.1f mm)", at.x(), at.y(), at.z(),
+                    1e3 * std::max(0.0, grasp.width - kSqueeze));
+      return failed(Failure::GraspLost, "the fingers closed on nothing at " + object.id + where);
+    }
     sync();
     collisions_->attach(held_);
     held_evidence_ = object;
@@ -278,7 +335,7 @@ Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   const auto stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
   if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
   if (Outcome driven = driveBase(*stand); !driven) return driven;
-  if (Outcome reached = moveArmToPose(above); !reached) return reached;
+  if (Outcome reached = moveArmBeforeStraight(above, release_pose); !reached) return reached;
   phase("lower");
   if (Outcome down = moveHandStraight(release_pose); !down) return down;
   return release(grasps_.approach);

@@ -240,7 +240,7 @@ class IntoVessel : public Primitive {
       if (Outcome up = m.stroke(hover); !up) return up;
     }
     if (stir_) return m.placeBack();
-    const Outcome released = m.release(0.0);
+    const Outcome released = m.release(context.settings.hover);
     if (released) {
       args.object->position = {rim.x(), rim.y(), rim.z()};
       args.object->region = "in " + vessel.id;  // travels with the vessel, on no region's surface

@@ -1,10 +1,14 @@
 #include "grab_tamp/sim/sim_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
 
 namespace grab_tamp::sim {
+namespace {
+constexpr double kFingerSpeed = 0.1;  // m/s of each finger
+}  // namespace
 namespace {
 
 constexpr double kSettleSeconds = 0.5;
@@ -45,6 +49,25 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
   step(kSettleSeconds);
 }
 
+void SimWorld::setFingerOpening(double width) {
+  finger_goal_ = width / 2;
+  if (finger_actuators_[0] < 0) {
+    finger_actuators_ = {requireId(model(), mjOBJ_ACTUATOR, "finger_left"), requireId(model(), mjOBJ_ACTUATOR, "finger_right")};
+    for (int actuator : finger_actuators_) data_->ctrl[actuator] = jointPosition(mj_id2name(model(), mjOBJ_ACTUATOR, actuator));
+  }
+}
+
+// A gripper closes at a limited speed: pads that jumped to their target
+// would tunnel through a thin wall before its contact could stop them.
+void SimWorld::approachFingerOpening(double seconds) {
+  if (finger_actuators_[0] < 0) return;
+  for (int actuator : finger_actuators_) {
+    mjtNum& target = data_->ctrl[actuator];
+    const double step = kFingerSpeed * seconds;
+    target += std::clamp(finger_goal_ - target, -step, step);
+  }
+}
+
 void SimWorld::goHome(const std::string& path) {
   const core::Json home = core::loadDocument(path);
   if (!home.is_object()) throw core::InputError({path + ": must map robot joints to positions"});
@@ -67,6 +90,9 @@ void SimWorld::step(double seconds) {
     // The arm's controller compensates gravity, as a real one does: the
     // position actuators then track instead of sagging under the links' weight.
     for (int dof : gravity_compensated_dofs_) data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
+    approachFingerOpening(model()->opt.timestep);
+    // It knows its payload too: a held object's weight is carried, not left to sag the arm.
+    if (held_body_ >= 0) data_->xfrc_applied[6 * held_body_ + 2] = -model()->body_mass[held_body_] * model()->opt.gravity[2];
     mj_step(model(), data());
   }
 }
@@ -157,12 +183,15 @@ void SimWorld::attach(const std::string& object) {
   mju_zero3(relpose);
   scene_.model->eq_active[weld] = 1;
   held_ = object;
+  held_body_ = body;
 }
 
 void SimWorld::detach() {
   if (held_.empty()) return;
   scene_.model->eq_active[requireId(model(), mjOBJ_EQUALITY, graspWeldName(held_))] = 0;
+  mju_zero(data_->xfrc_applied + 6 * held_body_, 6);
   held_.clear();
+  held_body_ = -1;
 }
 
 std::vector<CameraImages> SimWorld::renderViews() {

@@ -73,6 +73,8 @@ class Manipulator {
   Outcome driveBase(const BasePose& goal);
   Outcome moveArmTo(const Eigen::VectorXd& goal);
   Outcome moveArmToPose(const Eigen::Isometry3d& hand);
+  // To `from`, in a configuration from which the straight hand motion to `to` is continuous.
+  Outcome moveArmBeforeStraight(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
   // Straight hand motion to `to` through IK steps a centimetre apart.
   Outcome moveHandStraight(const Eigen::Isometry3d& to);
   // Straight joint-space motion, checked densely for collisions.
@@ -114,6 +116,7 @@ class Manipulator {
   std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
   Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
   void chooseCarryPosture();
+  bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
   Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
                         size_t ik_only_from = std::numeric_limits<size_t>::max());
@@ -132,7 +135,8 @@ class Manipulator {
   Eigen::Isometry3d grasp_hand_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d hand_in_object_ = Eigen::Isometry3d::Identity();
   std::function<void(const std::string&)> phase_;
-  std::optional<Eigen::VectorXd> carry_posture_;  // how the arm holds what it carries while the base drives
+  std::optional<Eigen::VectorXd> carry_posture_;
+  bool escaping_ = false;  // rising out of a start in collision, once  // how the arm holds what it carries while the base drives
 };
 
 }  // namespace grab_tamp::motion

@@ -1,6 +1,7 @@
 #pragma once
 // One trial's MuJoCo world: a composed variant, its physics state, the
 // regions' articulations and the scene cameras.
+#include <array>
 #include <random>
 #include <set>
 #include <string>
@@ -47,6 +48,8 @@ class SimWorld {
   // Position targets for named robot joints (each has an actuator of its name).
   void setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions);
   double jointPosition(const std::string& joint) const;
+  // Drives the fingers towards an opening of `width` metres, at a gripper's speed.
+  void setFingerOpening(double width);
   // The free object touching both finger pads, or "".
   std::string objectBetweenFingers() const;
   // Welds the object to the hand where it is now; detach() releases it.
@@ -58,6 +61,7 @@ class SimWorld {
   std::vector<int> objectsIn(const RegionSpec& region);
   // Puts the robot's joints named in the file at their positions, and holds them there.
   void goHome(const std::string& path);
+  void approachFingerOpening(double seconds);
 
   SceneDomain domain_;
   Variant variant_;
@@ -65,6 +69,9 @@ class SimWorld {
   DataPtr data_;
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::string held_;
+  int held_body_ = -1;
+  std::array<int, 2> finger_actuators_{-1, -1};  // set by the first setFingerOpening
+  double finger_goal_ = 0;
   std::vector<int> object_of_geom_;  // index into variant_.objects, -1 for fixtures and the robot
   std::vector<int> gravity_compensated_dofs_;  // above the torso: head, arm, fingers
 };

@@ -1,0 +1,16 @@
+<launch>
+  <!-- The motion executor: plans in, motions on the sim bridge's actions out. -->
+  <arg name="domain" default="kitchen" doc="kitchen, living_room or workshop"/>
+  <arg name="variant" default="k01_counter_and_d1" doc="the sim bridge's variant: its model is the collision world's"/>
+  <arg name="seed" default="0" doc="the motions' sampling"/>
+  <arg name="action_timeout" default="120.0" doc="wall seconds a single motion may take"/>
+  <node pkg="grab_tamp" type="motion_executor_node" name="motion_executor" output="screen">
+    <param name="scenes_dir" value="$(find grab_tamp)/scenes"/>
+    <param name="domain" value="$(arg domain)"/>
+    <param name="variant" value="$(arg variant)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="motion_config" value="$(find grab_tamp)/config/motion.yaml"/>
+    <param name="primitives_config" value="$(find grab_tamp)/config/primitives.yaml"/>
+    <param name="action_timeout" value="$(arg action_timeout)"/>
+  </node>
+</launch>

@@ -1,0 +1,265 @@
+// motion_executor: executes a symbolic plan with the motion primitives, as
+// the actionlib server ~execute_plan (grab_tamp/ExecutePlan). Each goal
+// reads what is known of the objects from the observed graph
+// (~graph_service), mirrors the simulator's state (~world_state_service) in
+// its collision world, and runs every step on the sim bridge's trajectory
+// and gripper actions; feedback names the step, its action and the phase.
+// The result names the failing step and why (IK failure, planning timeout,
+// collision, grasp lost, precondition not met); a preempted goal stops at
+// once. Parameters: ~scenes_dir, ~domain, ~variant, ~seed (the scene the
+// collision world is built from), ~motion_config, ~primitives_config,
+// ~sim_bridge (its namespace), ~action_timeout (s of wall time per motion).
+#include <actionlib/client/simple_action_client.h>
+#include <actionlib/server/simple_action_server.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ros/ros.h>
+
+#include <grab_tamp/ExecutePlanAction.h>
+#include <grab_tamp/FollowJointTrajectoryAction.h>
+#include <grab_tamp/GetGraph.h>
+#include <grab_tamp/GetWorldState.h>
+#include <grab_tamp/GripperAction.h>
+#include <grab_tamp/InspectRegion.h>
+
+#include "conversions.h"
+#include "grab_tamp/core/text.h"
+#include "grab_tamp/motion/motion_error.h"
+#include "grab_tamp/motion/primitives.h"
+#include "grab_tamp/sim/scene.h"
+
+namespace {
+
+using namespace grab_tamp;
+using TrajectoryClient = actionlib::SimpleActionClient<FollowJointTrajectoryAction>;
+using GripperClient = actionlib::SimpleActionClient<GripperAction>;
+using ExecuteServer = actionlib::SimpleActionServer<ExecutePlanAction>;
+
+constexpr double kConnectSeconds = 10.0;
+
+struct Settings {
+  std::string scenes_dir, domain, variant, motion_config, primitives_config, sim_bridge = "/sim_bridge";
+  std::string graph_service = "/observed_graph/get";
+  int seed = 0;
+  double action_timeout = 120.0;
+};
+
+// The sim bridge's actions and services as the motions' Controller. Every
+// wait ends on the goal's preemption (MotionCancelled) or the timeout.
+class BridgeController : public motion::Controller {
+ public:
+  BridgeController(ros::NodeHandle& nh, const Settings& settings, ExecuteServer& server)
+      : arm_(settings.sim_bridge + "/arm", true), base_(settings.sim_bridge + "/base", true),
+        gripper_(settings.sim_bridge + "/gripper", true),
+        inspect_(nh.serviceClient<InspectRegion>(settings.sim_bridge + "/inspect_region")),
+        state_(nh.serviceClient<GetWorldState>(settings.sim_bridge + "/world_state")), server_(server),
+        timeout_(settings.action_timeout) {}
+
+  // Whether the sim bridge's actions and services are up, waiting at most `seconds`.
+  bool connect(double seconds) {
+    const ros::Duration wait(seconds);
+    return arm_.waitForServer(wait) && base_.waitForServer(wait) && gripper_.waitForServer(wait) &&
+           ros::service::waitForService(state_.getService(), static_cast<int>(seconds * 1000));
+  }
+
+  void followArm(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) override {
+    follow(arm_, joints, trajectory);
+  }
+  void followBase(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) override {
+    follow(base_, joints, trajectory);
+  }
+  void open(double width) override { grip(width, false); }
+  std::string close(double width) override { return grip(width, true).object_id; }
+
+  bool articulate(const std::string& region, bool open, std::string& reason) override {
+    if (!open) {
+      reason = "the simulator cannot close " + region;
+      return false;
+    }
+    InspectRegion call;
+    call.request.region = region;
+    if (!inspect_.call(call) || !call.response.success) {
+      reason = "the sim bridge did not open " + region + ": " + call.response.message;
+      return false;
+    }
+    return true;
+  }
+
+  std::vector<double> worldState() override {
+    GetWorldState call;
+    if (!state_.call(call) || !call.response.success) throw motion::MotionError("the sim bridge's world_state does not answer");
+    return call.response.qpos;
+  }
+
+ private:
+  template <typename Client, typename Goal>
+  void send(Client& client, const Goal& goal, const std::string& what) {
+    client.sendGoal(goal);
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_);
+    while (!client.waitForResult(ros::Duration(0.01))) {
+      if (server_.isPreemptRequested() || !ros::ok()) {
+        client.cancelGoal();
+        throw motion::MotionCancelled("preempted during " + what);
+      }
+      if (ros::WallTime::now() > deadline) {
+        client.cancelGoal();
+        throw motion::MotionError(what + " did not finish within " + std::to_string(timeout_) + " s");
+      }
+    }
+  }
+
+  void follow(TrajectoryClient& client, const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) {
+    FollowJointTrajectoryGoal goal;
+    goal.trajectory.joint_names = joints;
+    for (const auto& point : trajectory) {
+      trajectory_msgs::JointTrajectoryPoint msg;
+      msg.positions.assign(point.positions.data(), point.positions.data() + point.positions.size());
+      msg.time_from_start = ros::Duration(point.time);
+      goal.trajectory.points.push_back(msg);
+    }
+    send(client, goal, "a trajectory of " + joints.front() + "...");
+  }
+
+  GripperResult grip(double width, bool grasp) {
+    GripperGoal goal;
+    goal.width = width;
+    goal.grasp = grasp;
+    send(gripper_, goal, grasp ? "closing the gripper" : "opening the gripper");
+    return *gripper_.getResult();
+  }
+
+  TrajectoryClient arm_, base_;
+  GripperClient gripper_;
+  ros::ServiceClient inspect_, state_;
+  ExecuteServer& server_;
+  double timeout_;
+};
+
+class MotionExecutor {
+ public:
+  MotionExecutor(ros::NodeHandle& nh, Settings settings)
+      : nh_(nh), settings_(std::move(settings)),
+        scene_domain_(sim::SceneDomain::load(settings_.scenes_dir, settings_.domain)),
+        scene_(sim::composeScene(settings_.scenes_dir, scene_domain_,
+                                 sim::Variant::load(settings_.scenes_dir + "/" + settings_.domain + "/variants/" + settings_.variant + ".yaml",
+                                                    scene_domain_),
+                                 settings_.seed)),
+        motion_(motion::MotionSettings::load(settings_.motion_config)),
+        primitives_(motion::PrimitiveSettings::load(settings_.primitives_config)),
+        server_(nh, "execute_plan", [this](const ExecutePlanGoalConstPtr& goal) { execute(*goal); }, false),
+        controller_(nh_, settings_, server_), graph_(nh_.serviceClient<GetGraph>(settings_.graph_service)) {
+    if (!primitives_.domains.count(settings_.domain))
+      throw motion::MotionError(settings_.primitives_config + ": binds no actions for domain '" + settings_.domain + "'");
+    server_.start();
+  }
+
+ private:
+  void execute(const ExecutePlanGoal& goal) {
+    ExecutePlanResult result;
+    result.failed_step = -1;
+    int step = 0;
+    try {
+      if (!controller_.connect(kConnectSeconds))
+        return fail(result, 0, "error: the sim bridge's actions (" + settings_.sim_bridge + ") are not up");
+      motion::Manipulator manipulator(scene_.model.get(), motion_, controller_, static_cast<unsigned>(settings_.seed));
+      motion::ActionExecutor executor(manipulator, belief(), primitives_, settings_.domain);
+      ExecutePlanFeedback feedback;
+      manipulator.onPhase([&](const std::string& phase) {
+        feedback.phase = phase;
+        server_.publishFeedback(feedback);
+      });
+      for (; step < static_cast<int>(goal.plan.steps.size()); ++step) {
+        const auto& planned = goal.plan.steps[step];
+        feedback.step = step;
+        feedback.action = planned.action;
+        ROS_INFO("motion_executor: step %d/%zu: (%s %s)", step + 1, goal.plan.steps.size(), planned.action.c_str(),
+                 core::joined(planned.args, " ").c_str());
+        const motion::Outcome outcome = executor.execute(planned.action, planned.args);
+        if (!outcome) return fail(result, step, std::string(motion::toString(outcome.failure)) + ": " + outcome.detail);
+      }
+      result.success = true;
+      server_.setSucceeded(result);
+    } catch (const motion::MotionCancelled& cancelled) {
+      result.failed_step = step;
+      result.reason = cancelled.what();
+      server_.setPreempted(result, result.reason);
+    } catch (const std::exception& error) {  // MotionError, core::InputError: a node or a file at fault
+      fail(result, step, std::string("error: ") + error.what());
+    }
+  }
+
+  void fail(ExecutePlanResult& result, int step, const std::string& reason) {
+    result.failed_step = step;
+    result.reason = reason;
+    ROS_WARN("motion_executor: step %d failed: %s", step + 1, reason.c_str());
+    server_.setAborted(result, reason);
+  }
+
+  // The observed objects, and the regions' floors where the simulator's state puts them now.
+  motion::Belief belief() {
+    GetGraph call;
+    if (!graph_.call(call)) throw motion::MotionError("the observed graph (" + settings_.graph_service + ") does not answer");
+    motion::Belief belief;
+    const core::ObservedGraph graph = nodes::fromMsg(call.response.graph);
+    for (const auto& object : graph.objects()) belief.objects[object.id] = object;
+    const std::vector<double> qpos = controller_.worldState();
+    const mjModel* model = scene_.model.get();
+    if (static_cast<int>(qpos.size()) != model->nq)
+      throw motion::MotionError("the simulator's state has " + std::to_string(qpos.size()) + " coordinates, the executor's scene " +
+                                std::to_string(model->nq) + ": are ~variant and ~seed those of the sim bridge?");
+    sim::DataPtr data(mj_makeData(model));
+    std::copy(qpos.begin(), qpos.end(), data->qpos);
+    mj_kinematics(model, data.get());
+    for (const auto& spec : scene_domain_.regions) {
+      const double* site = data->site_xpos + 3 * sim::requireId(model, mjOBJ_SITE, spec.site);
+      belief.regions[spec.id] = {spec.id, spec.kind, Eigen::Vector3d(site[0], site[1], site[2]),
+                                 Eigen::Vector2d(spec.area[0], spec.area[1]), !spec.joint.empty()};
+    }
+    return belief;
+  }
+
+  ros::NodeHandle& nh_;
+  Settings settings_;
+  sim::SceneDomain scene_domain_;
+  sim::ComposedScene scene_;
+  motion::MotionSettings motion_;
+  motion::PrimitiveSettings primitives_;
+  ExecuteServer server_;
+  BridgeController controller_;
+  ros::ServiceClient graph_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "motion_executor");
+  ros::NodeHandle private_nh("~");
+  Settings settings;
+  const bool complete = private_nh.getParam("scenes_dir", settings.scenes_dir) && private_nh.getParam("domain", settings.domain) &&
+                        private_nh.getParam("variant", settings.variant) &&
+                        private_nh.getParam("motion_config", settings.motion_config) &&
+                        private_nh.getParam("primitives_config", settings.primitives_config);
+  if (!complete) {
+    ROS_FATAL("motion_executor: ~scenes_dir, ~domain, ~variant, ~motion_config and ~primitives_config are required");
+    return 1;
+  }
+  settings.seed = private_nh.param("seed", 0);
+  settings.sim_bridge = private_nh.param("sim_bridge", settings.sim_bridge);
+  settings.graph_service = private_nh.param("graph_service", settings.graph_service);
+  settings.action_timeout = private_nh.param("action_timeout", settings.action_timeout);
+  if (settings.action_timeout <= 0) {
+    ROS_FATAL("motion_executor: ~action_timeout must be > 0 (seconds)");
+    return 1;
+  }
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(settings.seed) + 1);  // the same motions for the same trial
+  try {
+    ros::AsyncSpinner spinner(2);
+    spinner.start();
+    MotionExecutor executor(private_nh, settings);
+    ROS_INFO("motion_executor: ready for %s/%s", settings.domain.c_str(), settings.variant.c_str());
+    ros::waitForShutdown();
+  } catch (const std::exception& error) {
+    ROS_FATAL("motion_executor: cannot start: %s", error.what());
+    return 1;
+  }
+  return 0;
+}
