@@ -35,6 +35,7 @@ add_subdirectory(src/perception)
 add_subdirectory(src/motion)
 add_subdirectory(src/cli)
 add_subdirectory(src/nodes)
+add_subdirectory(src/coordinator)
 
 if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian bookworm machine, builds, and runs the main job.
-# Until the simulated trial exists (MuJoCo world, perception, motion and the
-# coordinator are open issues), the main job is Algorithm 1 from line 5 on
-# the bundled Kitchen observation (countertop and drawer D1 observed):
-# ground the roles, build the PDDL problem from phi*, plan with A*.
+# Sets up a fresh Debian bookworm machine, builds, and runs the main job: one
+# whole GRAB-TAMP trial, headless (launch/trial.launch): the FM spec, the
+# observation of the Kitchen (variant k01), verification and grounding,
+# inspection of further regions while the grounding is incomplete, the A*
+# plan and its execution with the motion primitives in MuJoCo. Prints the
+# trial's progress and outcome; the record is in .ws/trials/kitchen-k01/.
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 export PATH="/usr/bin:/bin:$PATH"
@@ -11,29 +12,25 @@ export PATH="/usr/bin:/bin:$PATH"
 "$repo/scripts/setup-debian.sh"
 "$repo/scripts/build.sh"
 
-bin="$repo/.ws/devel/lib/grab_tamp"
-config="$repo/config"
-out="$repo/.ws/trials/kitchen-example"
-mkdir -p "$out"
-
-status=0
-"$bin/grab_tamp_ground" --spec "$config/specs/kitchen.yaml" --graph "$config/examples/kitchen_after_d1.json" \
-  > "$out/grounding.json" || status=$?
-case $status in
-  0) echo "grounding: SUFFICIENT ($out/grounding.json)" ;;
-  1) echo "outcome: GROUNDING FAILURE"; cat "$out/grounding.json"; exit 1 ;;
-  *) echo "outcome: ERROR in grounding (exit $status)"; exit "$status" ;;
-esac
-
-"$bin/grab_tamp_build_problem" --binding "$config/domains/kitchen.yaml" --spec "$config/specs/kitchen.yaml" \
-  --graph "$config/examples/kitchen_after_d1.json" --grounding "$out/grounding.json" \
-  --name kitchen-example --output "$out/problem.pddl"
-
-status=0
-"$bin/grab_tamp_plan" "$config/domains/kitchen.pddl" "$out/problem.pddl" > "$out/plan.txt" || status=$?
-cat "$out/plan.txt"
-case $status in
-  0) echo "outcome: PLANNED ($(grep -c '^(' "$out/plan.txt") steps; problem and plan in $out)" ;;
-  1) echo "outcome: PLANNING FAILURE (the reason is above)"; exit 1 ;;
-  *) echo "outcome: ERROR in planning (exit $status)"; exit "$status" ;;
+out="$repo/.ws/trials/kitchen-k01"
+rm -rf "$out" && mkdir -p "$out"
+set +u
+# shellcheck disable=SC1091
+source "$repo/.ws/devel/setup.bash"
+set -u
+export ROS_LOG_DIR="$out/ros_log"
+roslaunch grab_tamp trial.launch domain:=kitchen variant:=k01_counter_and_d1 seed:=0 output_dir:="$out" \
+  > "$out/trial.log" 2>&1 &
+launch=$!
+tail --pid=$launch -n +1 -f "$out/trial.log" | grep --line-buffered -E "coordinator: |^outcome: " | sed -E 's/\x1b\[[0-9;]*m//g'
+wait $launch || true
+outcome=$(grep -E '^outcome: ' "$out/trial.log" | tail -1)
+if [ -z "$outcome" ]; then
+  echo "outcome: ERROR: the trial ended without an outcome (see $out/trial.log)"
+  exit 1
+fi
+echo "trial record: $out/trial.json (log: $out/trial.log, bag: $out/trial.bag)"
+case "$outcome" in
+  "outcome: ERROR"*) exit 1 ;;
+  *) exit 0 ;;
 esac

@@ -115,6 +115,14 @@ target_include_directories(test_motion_executor_node PRIVATE ${catkin_INCLUDE_DI
 add_dependencies(test_motion_executor_node sim_bridge_node perception_node observed_graph_node motion_executor_node
                  ${PROJECT_NAME}_generate_messages_cpp)
 
+# Whole trials: every node, the coordinator's result and trial.json.
+add_rostest_gtest(test_trial ros/trial_infeasible.test ros/test_trial.cpp)
+add_rostest(ros/trial_feasible.test DEPENDENCIES test_trial)
+target_link_libraries(test_trial ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_include_directories(test_trial PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(test_trial coordinator_node sim_bridge_node perception_node observed_graph_node fm_spec_node grounding_node
+                 astar_planner_node motion_executor_node ${PROJECT_NAME}_generate_messages_cpp)
+
 # Motion on the real Kitchen model: kinematics, FCL, OMPL, timing.
 catkin_add_gtest(test_motion motion/test_motion.cpp)
 target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LIBRARIES})

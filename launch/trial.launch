@@ -1,0 +1,55 @@
+<launch>
+  <!-- One GRAB-TAMP trial, headless: every node, the coordinator running
+       Algorithm 1 once, the trial record in OUTPUT/trial.json and, by
+       default, a rosbag of it. roslaunch exits with the coordinator. -->
+  <arg name="domain" default="kitchen" doc="kitchen, living_room or workshop"/>
+  <arg name="variant" default="k01_counter_and_d1" doc="a file stem in scenes/DOMAIN/variants/"/>
+  <arg name="seed" default="0" doc="scene jitter, depth and detection noise, motion sampling"/>
+  <arg name="goal_text" default="Prepare and serve a coffee and a soup for each of two people." doc="the language goal"/>
+  <arg name="fm_backend" default="offline" doc="offline (authored specs) or openai"/>
+  <arg name="detector" default="sim" doc="sim or yolo_world"/>
+  <arg name="verification_level" default="binary" doc="semantic, unary or binary"/>
+  <arg name="inspection_order" default="fm" doc="fm (the FM's pi_R) or fixed (the domain's region order)"/>
+  <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
+  <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
+  <arg name="record" default="true" doc="record a rosbag of the trial"/>
+  <arg name="call_timeout" default="60.0" doc="wall seconds any service call may take"/>
+  <arg name="exit_with_coordinator" default="true" doc="false: the other nodes stay up after the trial (rostest)"/>
+
+  <include file="$(find grab_tamp)/launch/sim_bridge.launch">
+    <arg name="domain" value="$(arg domain)"/>
+    <arg name="variant" value="$(arg variant)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+  </include>
+  <include file="$(find grab_tamp)/launch/perception.launch">
+    <arg name="domain" value="$(arg domain)"/>
+    <arg name="detector" value="$(arg detector)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+  <include file="$(find grab_tamp)/launch/fm_spec.launch">
+    <arg name="fm_backend" value="$(arg fm_backend)"/>
+  </include>
+  <include file="$(find grab_tamp)/launch/grounding.launch">
+    <arg name="verification_level" value="$(arg verification_level)"/>
+  </include>
+  <include file="$(find grab_tamp)/launch/planner.launch"/>
+  <include file="$(find grab_tamp)/launch/motion.launch">
+    <arg name="domain" value="$(arg domain)"/>
+    <arg name="variant" value="$(arg variant)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+
+  <node pkg="grab_tamp" type="coordinator_node" name="coordinator" output="screen" required="$(arg exit_with_coordinator)">
+    <param name="domain" value="$(arg domain)"/>
+    <param name="goal_text" value="$(arg goal_text)"/>
+    <param name="verification_level" value="$(arg verification_level)"/>
+    <param name="inspection_order" value="$(arg inspection_order)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="call_timeout" value="$(arg call_timeout)"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="trial_recorder"
+        args="-O $(arg output_dir)/trial.bag /coordinator/state /coordinator/result /observed_graph/graph
+              /observed_graph/markers /tf /tf_static /joint_states /camera/front/camera_info /clock"/>
+</launch>

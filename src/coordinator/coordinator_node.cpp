@@ -1,0 +1,362 @@
+// coordinator: Algorithm 1 of the paper as an explicit state machine over
+// the other nodes' services and actions, for one trial:
+//
+//   PROPOSE_SPEC -> OBSERVE -> VERIFY_AND_GROUND -> (INSPECT_NEXT_REGION -> VERIFY_AND_GROUND)*
+//                -> PLAN -> EXECUTE -> DONE
+//
+// Terminal outcomes: SUCCESS, GROUNDING_FAILURE (no complete grounding once
+// every region is inspected, with the reason), PLANNING_FAILURE (a grounding
+// but no plan), EXECUTION_FAILURE (the failing step and why), ERROR (which
+// node, why). Every transition is published on ~state with its evidence;
+// every call has a timeout, so a dead or hung node ends the trial as ERROR.
+// The trial record is written to ~output_dir/trial.json, published latched
+// on ~result, and the node exits.
+// Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
+// binary), ~inspection_order (fm | fixed), ~output_dir, ~call_timeout and
+// ~execution_timeout (wall seconds).
+#include <actionlib/client/simple_action_client.h>
+#include <ros/ros.h>
+
+#include <grab_tamp/ExecutePlanAction.h>
+#include <grab_tamp/GetGraph.h>
+#include <grab_tamp/GoalStatus.h>
+#include <grab_tamp/Ground.h>
+#include <grab_tamp/InspectRegion.h>
+#include <grab_tamp/Observe.h>
+#include <grab_tamp/PlanTask.h>
+#include <grab_tamp/ProposeSpec.h>
+#include <grab_tamp/TrialResult.h>
+#include <grab_tamp/TrialState.h>
+#include <grab_tamp/UpdateGraph.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <nlohmann/json.hpp>
+
+#include "conversions.h"
+
+namespace {
+
+using namespace grab_tamp;
+using Json = nlohmann::ordered_json;
+using ExecuteClient = actionlib::SimpleActionClient<ExecutePlanAction>;
+
+enum class State { ProposeSpec, Observe, VerifyAndGround, InspectNextRegion, Plan, Execute, Done };
+
+const char* toString(State state) {
+  switch (state) {
+    case State::ProposeSpec: return "PROPOSE_SPEC";
+    case State::Observe: return "OBSERVE";
+    case State::VerifyAndGround: return "VERIFY_AND_GROUND";
+    case State::InspectNextRegion: return "INSPECT_NEXT_REGION";
+    case State::Plan: return "PLAN";
+    case State::Execute: return "EXECUTE";
+    case State::Done: return "DONE";
+  }
+  return "?";
+}
+
+struct Settings {
+  std::string domain = "kitchen", goal_text, level = "binary", inspection_order = "fm", output_dir;
+  double call_timeout = 60.0, execution_timeout = 1800.0;
+};
+
+// A node that did not answer in time, or answered with an error: the trial ends as ERROR.
+struct NodeError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Coordinator {
+ public:
+  Coordinator(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings)
+      : nh_(nh), settings_(std::move(settings)), state_pub_(private_nh.advertise<TrialState>("state", 20, true)),
+        result_pub_(private_nh.advertise<TrialResult>("result", 1, true)) {}
+
+  // Runs the trial to its outcome; returns it.
+  std::string run() {
+    const auto start = Clock::now();
+    State state = State::ProposeSpec;
+    try {
+      while (state != State::Done) {
+        const auto stage_start = Clock::now();
+        const State next = step(state);
+        stage_seconds_[toString(state)] = stage_seconds_.value(toString(state), 0.0) + secondsSince(stage_start);
+        state = next;
+      }
+    } catch (const NodeError& error) {
+      finish("ERROR", error.what());
+    }
+    record_["wall_seconds"] = secondsSince(start);
+    record_["stage_seconds"] = stage_seconds_;
+    return publishResult();
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+  // One state of Algorithm 1; returns the next.
+  State step(State state) {
+    switch (state) {
+      case State::ProposeSpec: return proposeSpec();
+      case State::Observe: return observe("");
+      case State::VerifyAndGround: return verifyAndGround();
+      case State::InspectNextRegion: return inspectNextRegion();
+      case State::Plan: return plan();
+      case State::Execute: return execute();
+      case State::Done: return State::Done;
+    }
+    return State::Done;
+  }
+
+  State proposeSpec() {
+    ProposeSpec::Request request;
+    request.domain = settings_.domain;
+    request.goal_text = settings_.goal_text;
+    request.regions = call<GetGraph>("/observed_graph/get", {}).graph.regions;
+    request.output_dir = settings_.output_dir;
+    const auto response = call<ProposeSpec>("/fm_spec/propose_spec", request);
+    record_["fm"] = {{"backend", response.backend}, {"calls", response.calls}, {"prompt_tokens", response.prompt_tokens},
+                     {"tokens", response.tokens}};
+    if (!response.success) throw NodeError("fm_spec: no valid spec (" + response.failure_kind + "): " + response.message);
+    spec_ = response.spec;
+    publish(State::ProposeSpec, std::to_string(spec_.roles.size()) + " roles, " + std::to_string(spec_.goals.size()) + " goals");
+    return State::Observe;
+  }
+
+  // Observes the scene (or the region just opened) and adds what it saw to the graph.
+  State observe(const std::string& region) {
+    Observe::Request request;
+    request.vocabulary = spec_.vocabulary;
+    request.region = region;
+    const auto seen = call<Observe>("/perception/observe", request);
+    if (!seen.success) throw NodeError("perception: " + seen.message);
+    UpdateGraph::Request update;
+    update.objects = seen.objects;
+    update.inspected_region = region;
+    const auto updated = call<UpdateGraph>("/observed_graph/update", update);
+    if (!updated.success) throw NodeError("observed_graph: " + updated.message);
+    graph_ = updated.graph;
+    publish(region.empty() ? State::Observe : State::InspectNextRegion,
+            std::to_string(seen.objects.size()) + " objects seen" + (region.empty() ? "" : " in " + region), region);
+    return State::VerifyAndGround;
+  }
+
+  State verifyAndGround() {
+    Ground::Request request;
+    request.spec = spec_;
+    request.graph = graph_;
+    request.level = settings_.level;
+    const auto response = call<Ground>("/grounding/ground", request);
+    if (!response.success) throw NodeError("grounding: " + response.message);
+    grounding_ = response.result;
+    checks_ = grounding_.semantic_checks + grounding_.unary_checks + grounding_.binary_checks + grounding_.set_level_checks;
+    publish(State::VerifyAndGround, grounding_.sufficient ? "functionally sufficient" : grounding_.reason);
+    if (grounding_.sufficient) return State::Plan;
+    if (nextRegion().empty()) {
+      finish("GROUNDING_FAILURE", grounding_.reason);
+      return State::Done;
+    }
+    return State::InspectNextRegion;
+  }
+
+  // pi_R: the FM's region order, or the graph's (fixed); the first one not yet inspected.
+  std::string nextRegion() const {
+    std::vector<std::string> order = settings_.inspection_order == "fm" ? spec_.region_order : std::vector<std::string>{};
+    for (const auto& region : graph_.regions) order.push_back(region.id);
+    for (const auto& id : order)
+      for (const auto& region : graph_.regions)
+        if (region.id == id && !region.inspected) return id;
+    return "";
+  }
+
+  State inspectNextRegion() {
+    const std::string region = nextRegion();
+    InspectRegion::Request request;
+    request.region = region;
+    const auto opened = call<InspectRegion>("/sim_bridge/inspect_region", request);
+    if (!opened.success) throw NodeError("sim_bridge: cannot open " + region + ": " + opened.message);
+    inspected_.push_back(region);
+    return observe(region);
+  }
+
+  State plan() {
+    PlanTask::Request request;
+    request.domain = settings_.domain;
+    request.spec = spec_;
+    request.grounding = grounding_.grounding;
+    request.graph = graph_;
+    request.output_dir = settings_.output_dir;
+    const auto response = call<PlanTask>("/astar_planner/plan", request);
+    if (!response.success) throw NodeError("astar_planner: " + response.message);
+    record_["planning"] = {{"status", response.status}, {"expanded", response.expanded}, {"seconds", response.planning_time}};
+    publish(State::Plan, response.solved ? std::to_string(response.plan.steps.size()) + " steps" : response.reason);
+    if (!response.solved) {
+      finish("PLANNING_FAILURE", response.failure_kind + ": " + response.reason);
+      return State::Done;
+    }
+    plan_ = response.plan;
+    return State::Execute;
+  }
+
+  State execute() {
+    ExecuteClient client(nh_, "/motion_executor/execute_plan", true);
+    if (!client.waitForServer(ros::Duration(settings_.call_timeout))) throw NodeError("motion_executor: its action is not up");
+    ExecutePlanGoal goal;
+    goal.plan = plan_;
+    client.sendGoal(goal, ExecuteClient::SimpleDoneCallback(), ExecuteClient::SimpleActiveCallback(),
+                    [this](const ExecutePlanFeedbackConstPtr& feedback) {
+                      publish(State::Execute, "step " + std::to_string(feedback->step + 1) + " (" + feedback->action + "): " + feedback->phase);
+                    });
+    if (!client.waitForResult(ros::Duration(settings_.execution_timeout))) {
+      client.cancelGoal();
+      throw NodeError("motion_executor: the plan did not finish within " + std::to_string(settings_.execution_timeout) + " s");
+    }
+    const auto result = client.getResult();
+    record_["goals_in_simulator"] = goalsInSimulator();
+    if (result->success) finish("SUCCESS", "");
+    else
+      finish("EXECUTION_FAILURE", "step " + std::to_string(result->failed_step + 1) + " (" +
+                                      plan_.steps.at(std::min<size_t>(result->failed_step, plan_.steps.size() - 1)).action + "): " + result->reason);
+    return State::Done;
+  }
+
+  // E2E: the evaluator's goal checker on the simulator (never used to decide).
+  Json goalsInSimulator() {
+    const auto status = call<GoalStatus>("/sim_bridge/goal_status", {});
+    Json goals = Json::array();
+    for (size_t i = 0; i < status.goals.size(); ++i) goals.push_back({{"goal", status.goals[i]}, {"holds", bool(status.holds[i])}});
+    return goals;
+  }
+
+  // Calls a service within the call timeout, from a thread, so that a node
+  // that hangs in its callback cannot hang the trial.
+  template <typename Service>
+  typename Service::Response call(const std::string& name, typename Service::Request request) {
+    const std::string node = name.substr(1, name.find('/', 1) - 1);
+    ros::ServiceClient client = nh_.serviceClient<Service>(name);
+    if (!client.waitForExistence(ros::Duration(settings_.call_timeout))) throw NodeError(node + ": " + name + " is not up");
+    auto service = std::make_shared<Service>();
+    service->request = std::move(request);
+    auto answered = std::async(std::launch::async, [client, service]() mutable { return client.call(*service); });
+    if (answered.wait_for(std::chrono::duration<double>(settings_.call_timeout)) != std::future_status::ready) {
+      pending_.push_back(std::move(answered));  // abandoned: its thread ends when the call does
+      throw NodeError(node + ": " + name + " did not answer within " + std::to_string(settings_.call_timeout) + " s");
+    }
+    if (!answered.get()) throw NodeError(node + ": calling " + name + " failed (the node died?)");
+    return service->response;
+  }
+
+  void publish(State state, const std::string& detail, const std::string& region = "") {
+    TrialState msg;
+    msg.header.stamp = ros::Time::now();
+    msg.state = toString(state);
+    msg.detail = detail;
+    msg.inspection_step = inspected_.size();
+    msg.graph_objects = graph_.objects.size();
+    msg.candidates = grounding_.candidates.size();
+    msg.checks = checks_;
+    msg.region = region;
+    state_pub_.publish(msg);
+    ROS_INFO("coordinator: %s: %s", msg.state.c_str(), detail.c_str());
+  }
+
+  void finish(const std::string& outcome, const std::string& reason) {
+    record_["outcome"] = outcome;
+    record_["reason"] = reason;
+  }
+
+  std::string publishResult() {
+    Json grounding = Json::array();
+    for (const auto& assignment : grounding_.grounding) grounding.push_back({{"role", assignment.role_instance}, {"object", assignment.object_id}});
+    Json plan = Json::array();
+    for (const auto& step : plan_.steps) {
+      std::string text = "(" + step.action;
+      for (const auto& arg : step.args) text += " " + arg;
+      plan.push_back(text + ")");
+    }
+    Json goals = Json::array();
+    for (const auto& goal : spec_.goals) {
+      std::string text = "(" + goal.predicate;
+      for (const auto& arg : goal.args) text += " " + arg;
+      goals.push_back(text + ")");
+    }
+    Json record = {{"outcome", record_.value("outcome", "ERROR")}, {"reason", record_.value("reason", "")},
+                   {"domain", settings_.domain}, {"verification_level", settings_.level},
+                   {"inspection_order", settings_.inspection_order}, {"phi_star", grounding},
+                   {"plan", plan}, {"plan_goals", plan_.steps.empty() ? Json::array() : goals},
+                   {"regions_inspected", inspected_}, {"checks", checks_},
+                   {"observed_graph", Json::parse(core::graphToJson(nodes::fromMsg(graph_)).dump())}};
+    for (const auto& [key, value] : record_.items())
+      if (!record.contains(key)) record[key] = value;
+    const std::string text = record.dump(2);
+    if (!settings_.output_dir.empty()) {
+      std::ofstream(settings_.output_dir + "/trial.json") << text << "\n";
+    }
+    TrialResult msg;
+    msg.header.stamp = ros::Time::now();
+    msg.outcome = record["outcome"];
+    msg.reason = record["reason"];
+    msg.result_json = text;
+    result_pub_.publish(msg);
+    return msg.outcome + (msg.reason.empty() ? "" : ": " + msg.reason);
+  }
+
+  ros::NodeHandle& nh_;
+  Settings settings_;
+  ros::Publisher state_pub_, result_pub_;
+  TaskSpec spec_;
+  ObservedGraph graph_;
+  GroundingResult grounding_;
+  Plan plan_;
+  std::vector<std::string> inspected_;
+  uint32_t checks_ = 0;
+  Json record_ = Json::object(), stage_seconds_ = Json::object();
+  std::vector<std::future<bool>> pending_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "coordinator");
+  ros::NodeHandle nh, private_nh("~");
+  Settings settings;
+  settings.domain = private_nh.param("domain", settings.domain);
+  settings.goal_text = private_nh.param("goal_text", settings.goal_text);
+  settings.level = private_nh.param("verification_level", settings.level);
+  settings.inspection_order = private_nh.param("inspection_order", settings.inspection_order);
+  settings.output_dir = private_nh.param("output_dir", settings.output_dir);
+  settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);
+  settings.execution_timeout = private_nh.param("execution_timeout", settings.execution_timeout);
+  if (settings.level != "semantic" && settings.level != "unary" && settings.level != "binary") {
+    ROS_FATAL("coordinator: ~verification_level: '%s' is not semantic, unary or binary", settings.level.c_str());
+    return 2;
+  }
+  if (settings.inspection_order != "fm" && settings.inspection_order != "fixed") {
+    ROS_FATAL("coordinator: ~inspection_order: '%s' is not fm or fixed", settings.inspection_order.c_str());
+    return 2;
+  }
+  if (settings.call_timeout <= 0 || settings.execution_timeout <= 0) {
+    ROS_FATAL("coordinator: ~call_timeout and ~execution_timeout must be > 0 (seconds)");
+    return 2;
+  }
+  if (!settings.output_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(settings.output_dir, error);
+    if (error) {
+      ROS_FATAL("coordinator: ~output_dir: cannot create %s: %s", settings.output_dir.c_str(), error.message().c_str());
+      return 2;
+    }
+  }
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  Coordinator coordinator(nh, private_nh, settings);
+  const std::string outcome = coordinator.run();
+  std::printf("outcome: %s\n", outcome.c_str());
+  std::fflush(stdout);
+  ros::Duration(0.5).sleep();  // let the latched result go out
+  ros::shutdown();
+  return outcome.rfind("SUCCESS", 0) == 0 ? 0 : 1;
+}
