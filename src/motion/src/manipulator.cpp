@@ -14,7 +14,8 @@ constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no dr
 constexpr int kStandingSamples = 120;
 constexpr int kStandAttempts = 3;
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
-constexpr double kEscape = 0.05;        // how far the hand rises out of a start in collision      // stands chosen again after the base stopped off its goal
+constexpr double kEscape = 0.05;
+constexpr double kNudge = 0.02;        // steps of the search for a free base pose next to a stuck one        // how far the hand rises out of a start in collision      // stands chosen again after the base stopped off its goal
 constexpr int kFreeIkAttempts = 3;
 const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame      // IK from the given seed, the rest posture, a random one
 // The fingers close this far under the perceived width: they press the
@@ -152,15 +153,42 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
   if (std::hypot(goal.x - start.x, goal.y - start.y) + std::abs(goal.yaw - start.yaw) < kCloseEnough) return {};
   const Outcome tucked = moveArmTo(drivingPosture(kinematics_->arm()));
   if (!tucked) return tucked;
-  const BasePath path = planner_->planBase(goal, BaseBounds{});
+  BasePath path = planner_->planBase(goal, BaseBounds{});
+  if (path.status == PlanStatus::StartInCollision) {
+    // Stopped within the margin of a fixture: edge out to the nearest free pose first.
+    const auto free = freeBaseNear(kinematics_->base());
+    if (free) {
+      followBasePath({kinematics_->base(), *free});
+      sync();
+      path = planner_->planBase(goal, BaseBounds{});
+    }
+  }
   if (path.status != PlanStatus::Solved)
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,
                   std::string("base: ") + toString(path.status) + " " + path.detail);
+  followBasePath(path.waypoints);
+  return {};
+}
+
+void Manipulator::followBasePath(const std::vector<BasePose>& poses) {
   std::vector<Eigen::VectorXd> waypoints;
-  for (const auto& pose : path.waypoints) waypoints.push_back(Eigen::Vector3d(pose.x, pose.y, pose.yaw));
+  for (const auto& pose : poses) waypoints.push_back(Eigen::Vector3d(pose.x, pose.y, pose.yaw));
   controller_.followBase(settings_.robot.base_joints, timeParameterize(waypoints, settings_.limits.base_velocity,
                                                                        settings_.limits.base_acceleration, kTimeStep));
-  return {};
+}
+
+std::optional<BasePose> Manipulator::freeBaseNear(const BasePose& base) {
+  const Eigen::VectorXd arm = kinematics_->arm();
+  std::optional<BasePose> found;
+  for (double radius = kNudge; radius <= 3 * kNudge + 1e-9 && !found; radius += kNudge)
+    for (int k = 0; k < 8 && !found; ++k) {
+      const BasePose nudged{base.x + radius * std::cos(M_PI * k / 4), base.y + radius * std::sin(M_PI * k / 4), base.yaw};
+      kinematics_->setBase(nudged);
+      if (!collisions_->armInCollision(arm)) found = nudged;
+    }
+  kinematics_->setBase(base);
+  kinematics_->setArm(arm);
+  return found;
 }
 
 Outcome Manipulator::moveArmTo(const Eigen::VectorXd& goal) {

@@ -233,7 +233,7 @@ class IntoVessel : public Primitive {
     std::vector<Eigen::Isometry3d> poses;
     if (Outcome over = carryEndDown(m, {above, floor}, poses); !over) return over;
     const Eigen::Isometry3d hover = poses.front();
-    const int strokes = stir_ ? static_cast<int>(context.settings.stir_strokes) : 1;
+    const int strokes = stir_ ? context.settings.stir_strokes : 1;
     for (int stroke = 0; stroke < strokes; ++stroke) {
       if (Outcome down = m.stroke(poseAt(hover.linear(), floor - hover.linear() * freeEnd(m))); !down) return down;
       if (!stir_) break;
@@ -350,7 +350,7 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
                     [&](const FieldReader& r) {
                       s.pour_tilt = numberInRange(r, "pour_tilt", 0.5, 3.0);
                       s.pour_clearance = numberInRange(r, "pour_clearance", 0, 0.2);
-                      s.stir_strokes = numberInRange(r, "stir_strokes", 1, 20);
+                      s.stir_strokes = static_cast<int>(numberInRange(r, "stir_strokes", 1, 20));
                       s.stir_above_floor = numberInRange(r, "stir_above_floor", 0, 0.05);
                       s.hover = numberInRange(r, "hover", 0.01, 0.3);
                       s.fasten_turn = numberInRange(r, "fasten_turn", 0, 6.3);

@@ -1,7 +1,6 @@
 #include "grab_tamp/perception/depth_segmentation.h"
 
 #include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,19 +14,6 @@ constexpr double kMinSupportFraction = 0.2;
 constexpr int kRingGap = 2, kRingOuter = 6;  // pixels: the ring around a mask that shows its surroundings
 constexpr size_t kMinRingPoints = 10;
 
-std::vector<pcl::PointIndices> clusters(const Cloud::Ptr& cloud, double tolerance, int min_points) {
-  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-  tree->setInputCloud(cloud);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
-  extraction.setClusterTolerance(tolerance);
-  extraction.setMinClusterSize(min_points);
-  extraction.setMaxClusterSize(std::numeric_limits<int>::max());
-  extraction.setSearchMethod(tree);
-  extraction.setInputCloud(cloud);
-  std::vector<pcl::PointIndices> found;
-  extraction.extract(found);
-  return found;
-}
 
 // Indices of the dominant horizontal plane if it is a large part of the box:
 // the counter or table the object stands on.
@@ -84,7 +70,7 @@ cv::Mat segmentBox(const SensorFrame& frame, cv::Rect& box, const GeometrySettin
   const cv::Point2d centre(inside.x + inside.width / 2.0, inside.y + inside.height / 2.0);
   double best_distance = std::numeric_limits<double>::infinity();
   const pcl::PointIndices* best = nullptr;
-  const auto found = clusters(objects, geometry.cluster_tolerance, min_points);
+  const auto found = euclideanClusters(objects, geometry.cluster_tolerance, min_points);
   for (const auto& cluster : found) {
     cv::Point2d mean(0, 0);
     for (int i : cluster.indices) mean += cv::Point2d(object_pixels[i]);

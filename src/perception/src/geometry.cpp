@@ -4,18 +4,21 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace grab_tamp::perception {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kLeafGrowth = 1.5f;
+constexpr double kClusterLeaves = 2.5;  // points this many voxels apart still belong to one object
 constexpr double kHorizontalTolerance = 5.0 * kPi / 180.0;
 constexpr int kSupportIterations = 200;
 constexpr size_t kMinCavityPoints = 5;
@@ -184,6 +187,34 @@ Cloud::Ptr maskedCloud(const SensorFrame& frame, const cv::Rect& box, const cv::
   return cloud;
 }
 
+std::vector<pcl::PointIndices> euclideanClusters(const Cloud::Ptr& cloud, double tolerance, int min_points) {
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
+  extraction.setClusterTolerance(tolerance);
+  extraction.setMinClusterSize(min_points);
+  extraction.setMaxClusterSize(std::numeric_limits<int>::max());
+  extraction.setSearchMethod(tree);
+  extraction.setInputCloud(cloud);
+  std::vector<pcl::PointIndices> found;
+  extraction.extract(found);
+  return found;
+}
+
+// A mask that bleeds over a depth edge (a dilated border, a door panel in
+// front of the object) brings points of something else, apart from the
+// object's own: only the largest cluster is the object.
+Cloud::Ptr largestCluster(const Cloud::Ptr& cloud, double tolerance) {
+  const auto found = euclideanClusters(cloud, tolerance, 1);
+  if (found.size() <= 1) return cloud;
+  const auto largest = std::max_element(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return a.indices.size() < b.indices.size();
+  });
+  auto kept = std::make_shared<Cloud>();
+  for (int i : largest->indices) kept->push_back((*cloud)[i]);
+  return kept;
+}
+
 Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
   auto input = std::make_shared<Cloud>(cloud);
   auto voxels = std::make_shared<Cloud>();
@@ -191,19 +222,22 @@ Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
   grid.setInputCloud(input);
   // Large objects (tables, seats) get coarser voxels: their sizes need no
   // millimetres, and outlier removal costs per point.
-  for (float leaf = static_cast<float>(settings.voxel_leaf);; leaf *= kLeafGrowth) {
+  float leaf = static_cast<float>(settings.voxel_leaf);
+  for (;; leaf *= kLeafGrowth) {
     grid.setLeafSize(leaf, leaf, leaf);
     grid.filter(*voxels);
     if (voxels->size() <= static_cast<size_t>(settings.max_points)) break;
   }
-  if (settings.outlier_neighbours == 0 || voxels->size() <= static_cast<size_t>(settings.outlier_neighbours)) return voxels;
+  const double tolerance = std::max(settings.cluster_tolerance, kClusterLeaves * leaf);
+  if (settings.outlier_neighbours == 0 || voxels->size() <= static_cast<size_t>(settings.outlier_neighbours))
+    return largestCluster(voxels, tolerance);
   auto inliers = std::make_shared<Cloud>();
   pcl::StatisticalOutlierRemoval<pcl::PointXYZ> outliers;
   outliers.setInputCloud(voxels);
   outliers.setMeanK(settings.outlier_neighbours);
   outliers.setStddevMulThresh(settings.outlier_stddev);
   outliers.filter(*inliers);
-  return inliers;
+  return largestCluster(inliers, tolerance);
 }
 
 double pixelFootprint(const SensorFrame& frame, const Cloud& cloud) {

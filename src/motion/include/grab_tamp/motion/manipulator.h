@@ -115,6 +115,8 @@ class Manipulator {
   // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.
   std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
   Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
+  void followBasePath(const std::vector<BasePose>& poses);
+  std::optional<BasePose> freeBaseNear(const BasePose& base);
   void chooseCarryPosture();
   bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);

@@ -46,7 +46,7 @@ struct ActionBinding {
 struct PrimitiveSettings {
   double pour_tilt = 1.5;         // radians the source is tilted from upright
   double pour_clearance = 0.03;   // its rim's lowest point this far above the target's rim
-  double stir_strokes = 2;
+  int stir_strokes = 2;
   double stir_above_floor = 0.004;  // the stirrer's end comes this close to the inner floor
   double hover = 0.05;            // a free end waits this far above a rim before it goes in
   double fasten_turn = 1.5;       // radians the wrist turns a tool's tip on the screw head

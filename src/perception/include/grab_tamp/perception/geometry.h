@@ -5,6 +5,7 @@
 // model (depth noise, pixel footprint, voxel size) and from how completely
 // the object was seen, so the predicates can tell unknown from violated.
 #include <pcl/point_cloud.h>
+#include <pcl/PointIndices.h>
 #include <pcl/point_types.h>
 
 #include <opencv2/core.hpp>
@@ -24,7 +25,11 @@ Cloud::Ptr maskedCloud(const SensorFrame& frame, const cv::Rect& box, const cv::
 
 // Voxel grid (coarser until at most settings.max_points remain), then
 // statistical outlier removal.
+// Voxel-filtered (coarser until at most max_points), outliers removed, and
+// only the largest Euclidean cluster kept.
 Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings);
+// Clusters of at least `min_points` whose points lie within `tolerance` of a neighbour.
+std::vector<pcl::PointIndices> euclideanClusters(const Cloud::Ptr& cloud, double tolerance, int min_points);
 
 struct ObjectGeometry {
   std::array<double, 3> position{0, 0, 0};  // centre of the oriented box
