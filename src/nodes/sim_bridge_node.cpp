@@ -27,8 +27,10 @@
 #include <grab_tamp/InstanceLabels.h>
 #include <grab_tamp/Reset.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -114,8 +116,8 @@ class SimBridge {
         clock_(nh.advertise<rosgraph_msgs::Clock>("/clock", 10)),
         joints_(nh.advertise<sensor_msgs::JointState>("/joint_states", 10)),
         instance_labels_(nh.advertise<InstanceLabels>("/camera/instance_labels", 1, true)),
-        arm_(private_nh, "arm", [this](const auto& goal) { followTrajectory(goal, arm_); }, false),
-        base_(private_nh, "base", [this](const auto& goal) { followTrajectory(goal, base_); }, false),
+        arm_(private_nh, "arm", [this](const auto& goal) { followTrajectory(goal, arm_, "arm"); }, false),
+        base_(private_nh, "base", [this](const auto& goal) { followTrajectory(goal, base_, "base"); }, false),
         gripper_(private_nh, "gripper", [this](const auto& goal) { grip(goal); }, false) {
     load(settings_.variant, static_cast<unsigned>(settings_.seed));
     for (const auto& camera : world_->domain().cameras) {
@@ -140,6 +142,7 @@ class SimBridge {
       const auto wall_start = std::chrono::steady_clock::now();
       {
         std::lock_guard<std::mutex> lock(mutex_);
+        applyTrajectories();
         world_->step(kControlPeriod);
         process_->update(*world_);
         publishState();
@@ -162,6 +165,7 @@ class SimBridge {
                                              settings_.image_height);
     process_ = std::make_unique<sim::ProcessModel>(*world_, process_settings_);
     seed_ = seed;
+    active_.clear();
     depth_noise_.seed(seed);
     publishCameraFrames();
     publishInstanceLabels();
@@ -310,17 +314,14 @@ class SimBridge {
     return true;
   }
 
-  // Interpolates between trajectory points in sim time; the robot's
-  // position actuators track the interpolated targets.
-  void followTrajectory(const FollowJointTrajectoryGoalConstPtr& goal, TrajectoryServer& server) {
+  // Registers the trajectory with the stepping loop, which sets the
+  // interpolated targets every control period (so that tracking does not
+  // depend on how fast this thread is scheduled), and waits for its end.
+  void followTrajectory(const FollowJointTrajectoryGoalConstPtr& goal, TrajectoryServer& server, const std::string& name) {
     const auto& trajectory = goal->trajectory;
     FollowJointTrajectoryResult result;
-    double start = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      start = world_->data()->time;
-    }
-    std::vector<double> from;
+    ActiveTrajectory active;
+    active.joints = trajectory.joint_names;
     for (const auto& point : trajectory.points) {
       if (point.positions.size() != trajectory.joint_names.size()) {
         result.message = "a trajectory point has " + std::to_string(point.positions.size()) + " positions for " +
@@ -328,55 +329,58 @@ class SimBridge {
         server.setAborted(result, result.message);
         return;
       }
+      active.points.emplace_back(point.time_from_start.toSec(), point.positions);
     }
     try {
       std::lock_guard<std::mutex> lock(mutex_);
-      for (const auto& joint : trajectory.joint_names) from.push_back(world_->jointPosition(joint));
+      for (const auto& joint : active.joints) active.from.push_back(world_->jointPosition(joint));
+      active.start = world_->data()->time;
+      active_[name] = active;
     } catch (const sim::SimError& error) {
       result.message = error.what();
       server.setAborted(result, result.message);
       return;
     }
-    double previous_time = 0;
-    for (const auto& point : trajectory.points) {
-      const double duration = std::max(point.time_from_start.toSec() - previous_time, kControlPeriod);
-      while (ros::ok()) {
+    while (ros::ok()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
         if (server.isPreemptRequested()) {
+          active_.erase(name);  // the joints hold the targets they had
           result.message = "preempted";
           server.setPreempted(result);
           return;
         }
-        std::vector<double> target(from.size());
-        double fraction = 1.0;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          fraction = std::min(1.0, (world_->data()->time - start - previous_time) / duration);
-          for (size_t j = 0; j < from.size(); ++j) target[j] = from[j] + fraction * (point.positions[j] - from[j]);
-          world_->setJointTargets(trajectory.joint_names, target);
-        }
-        if (fraction >= 1.0) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        if (active_[name].done) break;
       }
-      from = point.positions;
-      previous_time = point.time_from_start.toSec();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    waitSimTime(kSettleSeconds);  // the position actuators catch up with the last point
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      active_.erase(name);
+    }
     result.success = true;
     server.setSucceeded(result);
   }
 
-  void waitSimTime(double seconds) {
-    double until = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      until = world_->data()->time + seconds;
-    }
-    while (ros::ok()) {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (world_->data()->time >= until) return;
+  // Every active trajectory's targets at the world's time; done once its
+  // last point has been held for the settling time. Called with mutex_ held.
+  void applyTrajectories() {
+    const double now = world_->data()->time;
+    for (auto& [name, active] : active_) {
+      const double t = now - active.start;
+      std::vector<double> from = active.from, target = active.points.empty() ? active.from : active.points.back().second;
+      double previous = 0;
+      for (const auto& [time, positions] : active.points) {
+        if (t < time) {
+          const double fraction = std::clamp((t - previous) / std::max(time - previous, kControlPeriod), 0.0, 1.0);
+          for (size_t j = 0; j < from.size(); ++j) target[j] = from[j] + fraction * (positions[j] - from[j]);
+          break;
+        }
+        from = positions;
+        previous = time;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      world_->setJointTargets(active.joints, target);
+      active.done = t >= (active.points.empty() ? 0.0 : active.points.back().first) + kSettleSeconds;
     }
   }
 
@@ -414,6 +418,14 @@ class SimBridge {
   std::unique_ptr<sim::SimWorld> world_;
   std::unique_ptr<sim::ProcessModel> process_;
   unsigned seed_ = 0;
+  struct ActiveTrajectory {
+    std::vector<std::string> joints;
+    std::vector<double> from;  // the joints' positions when it started
+    std::vector<std::pair<double, std::vector<double>>> points;  // (seconds from its start, positions)
+    double start = 0;
+    bool done = false;
+  };
+  std::map<std::string, ActiveTrajectory> active_;  // by action: arm, base
   ros::Publisher clock_, joints_, instance_labels_;
   std::vector<ros::Publisher> rgb_, depth_, info_, segmentation_;
   std::mt19937 depth_noise_;
