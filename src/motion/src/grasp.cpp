@@ -45,7 +45,7 @@ void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
   const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
   if (along.dot(away) < 0) along = -along;  // the hand leans along the object, away from the robot
   std::vector<double> offsets{0.0};
-  if (length > kElongated * width) offsets = {length / 2 - s.end_margin, -(length / 2 - s.end_margin), 0.0};
+  if (isElongated(object)) offsets = {length / 2 - s.end_margin, -(length / 2 - s.end_margin), 0.0};
   for (double offset : offsets)
     for (double pitch : kPitches) {
       // The pads' lowest corner is finger_tip along the approach and half a pad
@@ -81,6 +81,10 @@ void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
 }
 
 }  // namespace
+
+bool isElongated(const core::ObjectEvidence& object) {
+  return object.extents.length && object.extents.width && object.extents.length->value > kElongated * object.extents.width->value;
+}
 
 std::vector<Grasp> graspsFor(const core::ObjectEvidence& object, const Eigen::Vector2d& from, const GraspSettings& s) {
   std::vector<Grasp> grasps;

@@ -14,7 +14,6 @@ using core::numberInRange;
 
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
 constexpr int kRolls = 36;            // turns about a stick's axis searched for a level hand
-constexpr double kElongated = 3.0;    // length over width beyond which the free end is an end, not the bottom
 constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
 constexpr double kSpotClearance = 0.02;
 
@@ -46,9 +45,7 @@ double headingTo(const Eigen::Vector3d& from, const Eigen::Vector3d& to) { retur
 
 // Picks `object` unless the hand holds it already.
 Outcome holding(core::ObjectEvidence& object, Manipulator& manipulator) {
-  if (lowerCase(manipulator.held()) == lowerCase(object.id) ||
-      (!manipulator.held().empty() && manipulator.heldEvidence().id == object.id))
-    return {};
+  if (!manipulator.held().empty() && manipulator.heldEvidence().id == object.id) return {};
   if (!manipulator.held().empty())
     return failed(Failure::PreconditionNotMet, "the hand holds " + manipulator.held() + ", not " + object.id);
   return manipulator.pick(object);
@@ -58,11 +55,9 @@ Outcome holding(core::ObjectEvidence& object, Manipulator& manipulator) {
 // object's frame: the far end of an elongated object, the bottom otherwise.
 Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
   const core::ObjectEvidence& held = manipulator.heldEvidence();
-  const double length = held.extents.length ? held.extents.length->value : 0.0;
-  const double width = held.extents.width ? held.extents.width->value : length;
-  if (length > kElongated * width) {
+  if (isElongated(held)) {
     const double grasp_offset = manipulator.handInObject().translation().x();
-    return Eigen::Vector3d((grasp_offset >= 0 ? -1.0 : 1.0) * length / 2, 0, 0);
+    return Eigen::Vector3d((grasp_offset >= 0 ? -1.0 : 1.0) * held.extents.length->value / 2, 0, 0);
   }
   return Eigen::Vector3d(0, 0, -heightOf(held) / 2);
 }

@@ -28,6 +28,10 @@ struct GraspSettings {
   double end_margin = 0.03;    // elongated objects are held this far from an end
 };
 
+// Longer than three times its width (a spoon, a stirrer, a driver): held
+// near an end, its far end is the one that goes in.
+bool isElongated(const core::ObjectEvidence& object);
+
 // Candidates, best first, for a robot whose base stands at `from` (x, y):
 // side grasps facing away from it, then top grasps, then rim grasps from
 // the side nearest it round. Empty when the object
