@@ -2,7 +2,8 @@
 // 100 random reachable targets over the counter: a hand position in the
 // space above the counter's objects with a random heading, kept only when
 // IK finds a collision-free configuration for it. Each is planned from the
-// rest posture with the configured planner. Prints planning time (median,
+// rest posture with the configured planner; when that times out, another
+// IK configuration of the same pose, as the Manipulator does. Prints planning time (median,
 // 95th percentile) and the success rate, plus one validity check's cost.
 #include <algorithm>
 #include <chrono>
@@ -20,6 +21,7 @@ namespace {
 using namespace grab_tamp;
 
 constexpr int kTargets = 100;
+constexpr int kGoalAttempts = 3;  // arm configurations per target, as Manipulator::moveArmToPose tries
 
 double quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
@@ -51,8 +53,16 @@ int main() {
     const auto goal = kinematics.solveIk(target, kinematics.restPosture(), settings.ik, rng);
     ik_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ik_start).count());
     if (!goal || collisions.armInCollision(*goal)) continue;
-    const auto path = planner.planArm(kinematics.restPosture(), *goal);
-    planning_ms.push_back(1000 * path.planning_seconds);
+    // As the Manipulator does: when the planner times out, another configuration of the same pose.
+    motion::JointPath path = planner.planArm(kinematics.restPosture(), *goal);
+    double seconds = path.planning_seconds;
+    for (int attempt = 1; attempt < kGoalAttempts && path.status == motion::PlanStatus::Timeout; ++attempt) {
+      const auto other = kinematics.solveIk(target, kinematics.randomArm(rng), settings.ik, rng);
+      if (!other || collisions.armInCollision(*other)) continue;
+      path = planner.planArm(kinematics.restPosture(), *other);
+      seconds += path.planning_seconds;
+    }
+    planning_ms.push_back(1000 * seconds);
     if (path.status == motion::PlanStatus::Solved) ++solved;
     else std::fprintf(stderr, "target %zu: %s %s\n", planning_ms.size(), motion::toString(path.status), path.detail.c_str());
   }

@@ -13,6 +13,7 @@ constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
 constexpr int kStandingSamples = 120;
 constexpr int kStandAttempts = 3;
+constexpr int kGoalAttempts = 3;       // arm configurations tried for one hand pose when planning times out
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
 constexpr double kEscape = 0.05;
 constexpr double kNudge = 0.02;        // steps of the search for a free base pose next to a stuck one        // how far the hand rises out of a start in collision      // stands chosen again after the base stopped off its goal
@@ -232,9 +233,15 @@ Outcome Manipulator::moveArmDirect(const Eigen::VectorXd& goal) {
 
 Outcome Manipulator::moveArmToPose(const Eigen::Isometry3d& hand) {
   sync();
-  const auto q = freeIk(hand, kinematics_->arm());
-  if (!q) return failed(Failure::IkFailure, "no collision-free arm configuration reaches the hand pose");
-  return moveArmDirect(*q);
+  // A pose has many arm configurations; one the planner cannot reach in
+  // time may lie behind an obstacle that another avoids.
+  Outcome moved = failed(Failure::IkFailure, "no collision-free arm configuration reaches the hand pose");
+  for (int attempt = 0; attempt < kGoalAttempts && (attempt == 0 || moved.failure == Failure::PlanningTimeout); ++attempt) {
+    const auto q = freeIk(hand, attempt == 0 ? kinematics_->arm() : kinematics_->randomArm(rng_));
+    if (!q) return moved;
+    moved = moveArmDirect(*q);
+  }
+  return moved;
 }
 
 Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
