@@ -58,6 +58,13 @@ const char* toString(State state) {
   return "?";
 }
 
+// "(name arg ...)", as PDDL writes an action or an atom.
+std::string atomText(const std::string& name, const std::vector<std::string>& args) {
+  std::string text = "(" + name;
+  for (const auto& arg : args) text += " " + arg;
+  return text + ")";
+}
+
 struct Settings {
   std::string domain = "kitchen", goal_text, level = "binary", inspection_order = "fm", output_dir;
   double call_timeout = 60.0, execution_timeout = 1800.0;
@@ -272,17 +279,9 @@ class Coordinator {
     Json grounding = Json::array();
     for (const auto& assignment : grounding_.grounding) grounding.push_back({{"role", assignment.role_instance}, {"object", assignment.object_id}});
     Json plan = Json::array();
-    for (const auto& step : plan_.steps) {
-      std::string text = "(" + step.action;
-      for (const auto& arg : step.args) text += " " + arg;
-      plan.push_back(text + ")");
-    }
+    for (const auto& step : plan_.steps) plan.push_back(atomText(step.action, step.args));
     Json goals = Json::array();
-    for (const auto& goal : spec_.goals) {
-      std::string text = "(" + goal.predicate;
-      for (const auto& arg : goal.args) text += " " + arg;
-      goals.push_back(text + ")");
-    }
+    for (const auto& goal : spec_.goals) goals.push_back(atomText(goal.predicate, goal.args));
     Json record = {{"outcome", record_.value("outcome", "ERROR")}, {"reason", record_.value("reason", "")},
                    {"domain", settings_.domain}, {"verification_level", settings_.level},
                    {"inspection_order", settings_.inspection_order}, {"phi_star", grounding},

@@ -244,6 +244,13 @@ Outcome Manipulator::moveArmToPose(const Eigen::Isometry3d& hand) {
   return moved;
 }
 
+// IK from the seed alone: a random restart would be a jump of the arm.
+IkSettings Manipulator::continuousIk() const {
+  IkSettings continuous = settings_.ik;
+  continuous.restarts = 0;
+  return continuous;
+}
+
 Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
   sync();
   // The configuration at `from` is solved from one at `to` (which may touch
@@ -251,9 +258,7 @@ Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const 
   // in one branch of the arm's solutions.
   const auto end = kinematics_->solveIk(to, kinematics_->arm(), settings_.ik, rng_);
   if (!end) return moveArmToPose(from);
-  IkSettings continuous = settings_.ik;
-  continuous.restarts = 0;
-  const auto start = kinematics_->solveIk(from, *end, continuous, rng_);
+  const auto start = kinematics_->solveIk(from, *end, continuousIk(), rng_);
   if (!start || collisions_->armInCollision(*start)) return moveArmToPose(from);
   return moveArmDirect(*start);
 }
@@ -264,12 +269,10 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
   const Eigen::Isometry3d from = kinematics_->handPose(waypoints.back());
   const double length = (to.translation() - from.translation()).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / kStraightStep)));
-  IkSettings continuous = settings_.ik;
-  continuous.restarts = 0;  // each step from the last: a random restart would be a jump of the arm
   for (int k = 1; k <= steps; ++k) {
     Eigen::Isometry3d target = to;
     target.translation() = from.translation() + (to.translation() - from.translation()) * (static_cast<double>(k) / steps);
-    const auto q = kinematics_->solveIk(target, waypoints.back(), continuous, rng_);
+    const auto q = kinematics_->solveIk(target, waypoints.back(), continuousIk(), rng_);
     if (!q || (*q - waypoints.back()).cwiseAbs().maxCoeff() > kMaxStraightJump)
       return failed(Failure::IkFailure, "a straight hand motion leaves the arm's reach");
     waypoints.push_back(*q);

@@ -384,17 +384,24 @@ Outcome ActionExecutor::execute(const std::string& action, const std::vector<std
   const auto found = actions_.find(lowerCase(action));
   if (found == actions_.end()) return failed(Failure::PreconditionNotMet, "no primitive executes action '" + action + "'");
   const ActionBinding& binding = found->second.first;
-  const auto argument = [&](int position) -> const std::string* {
-    return position >= 0 && position < static_cast<int>(args.size()) ? &args[position] : nullptr;
-  };
-  PrimitiveArgs resolved;
   std::string missing;
-  if (const std::string* name = argument(binding.object); binding.object >= 0 && !(name && (resolved.object = belief_.object(*name))))
-    missing = name ? "object " + *name + " is not in the belief" : "argument " + std::to_string(binding.object) + " is missing";
-  if (const std::string* name = argument(binding.target); binding.target >= 0 && !(name && (resolved.target = belief_.object(*name))))
-    missing = name ? "object " + *name + " is not in the belief" : "argument " + std::to_string(binding.target) + " is missing";
-  if (const std::string* name = argument(binding.region); binding.region >= 0 && !(name && (resolved.region = belief_.region(*name))))
-    missing = name ? "region " + *name + " is not known" : "argument " + std::to_string(binding.region) + " is missing";
+  // The argument at `position` looked up with `find`; a missing one is recorded.
+  const auto resolve = [&](int position, auto find, const std::string& what, const std::string& unknown) {
+    if (position < 0) return decltype(find(std::string())){};
+    if (position >= static_cast<int>(args.size())) {
+      missing = "argument " + std::to_string(position) + " is missing";
+      return decltype(find(std::string())){};
+    }
+    const auto found_one = find(args[position]);
+    if (!found_one) missing = what + " " + args[position] + unknown;
+    return found_one;
+  };
+  const auto object = [&](const std::string& name) { return belief_.object(name); };
+  const auto region = [&](const std::string& name) { return belief_.region(name); };
+  PrimitiveArgs resolved;
+  resolved.object = resolve(binding.object, object, "object", " is not in the belief");
+  resolved.target = resolve(binding.target, object, "object", " is not in the belief");
+  resolved.region = resolve(binding.region, region, "region", " is not known");
   if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
   PrimitiveContext context{manipulator_, belief_, settings_};
   return found->second.second->run(resolved, context);

@@ -115,6 +115,7 @@ class Manipulator {
   // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.
   std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
   Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
+  IkSettings continuousIk() const;
   void followBasePath(const std::vector<BasePose>& poses);
   std::optional<BasePose> freeBaseNear(const BasePose& base);
   void chooseCarryPosture();
