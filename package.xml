@@ -32,10 +32,14 @@
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
   <depend>libcurl</depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>topic_tools</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <depend>opencv</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>imagemagick</test_depend>
 
   <export>
     <build_type>catkin</build_type>

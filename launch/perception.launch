@@ -7,7 +7,8 @@
   <arg name="yolo_classes" default="" doc="yolo_world: its class list, one per line"/>
   <arg name="seed" default="0" doc="detection noise of the sim detector"/>
   <arg name="image_timeout" default="5.0" doc="wall seconds to wait for fresh images"/>
-  <node pkg="grab_tamp" type="perception_node" name="perception" output="screen" required="true">
+  <arg name="required" default="true" doc="false: roslaunch keeps running when perception dies (the coordinator reports it)"/>
+  <node pkg="grab_tamp" type="perception_node" name="perception" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find grab_tamp)/config/perception.yaml" ns="perception"/>
     <param name="perception/yolo_world/model" value="$(arg yolo_model)"/>
     <param name="perception/yolo_world/classes" value="$(arg yolo_classes)"/>

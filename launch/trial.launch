@@ -7,12 +7,17 @@
   <arg name="seed" default="0" doc="scene jitter, depth and detection noise, motion sampling"/>
   <arg name="goal_text" default="Prepare and serve a coffee and a soup for each of two people." doc="the language goal"/>
   <arg name="fm_backend" default="offline" doc="offline (authored specs) or openai"/>
+  <arg name="fm_specs_dir" default="specs" doc="offline backend: the folder of DOMAIN.yaml specs (relative to config/)"/>
   <arg name="detector" default="sim" doc="sim or yolo_world"/>
   <arg name="verification_level" default="binary" doc="semantic, unary or binary"/>
   <arg name="inspection_order" default="fm" doc="fm (the FM's pi_R) or fixed (the domain's region order)"/>
   <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
   <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="record" default="true" doc="record a rosbag of the trial"/>
+  <arg name="record_images" default="true" doc="also record the cameras' RGB images, throttled to image_rate"/>
+  <arg name="image_rate" default="1.0" doc="recorded RGB images per second of sim time, per camera"/>
+  <arg name="rviz" default="false" doc="watch the trial in rviz (config/rviz/grab_tamp.rviz)"/>
+  <arg name="perception_required" default="true" doc="false: a dead perception node ends the trial as ERROR instead of stopping roslaunch"/>
   <arg name="call_timeout" default="60.0" doc="wall seconds any service call may take"/>
   <arg name="exit_with_coordinator" default="true" doc="false: the other nodes stay up after the trial (rostest)"/>
 
@@ -26,9 +31,11 @@
     <arg name="domain" value="$(arg domain)"/>
     <arg name="detector" value="$(arg detector)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="required" value="$(arg perception_required)"/>
   </include>
   <include file="$(find grab_tamp)/launch/fm_spec.launch">
     <arg name="fm_backend" value="$(arg fm_backend)"/>
+    <arg name="fm_specs_dir" value="$(arg fm_specs_dir)"/>
   </include>
   <include file="$(find grab_tamp)/launch/grounding.launch">
     <arg name="verification_level" value="$(arg verification_level)"/>
@@ -47,9 +54,24 @@
     <param name="inspection_order" value="$(arg inspection_order)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="call_timeout" value="$(arg call_timeout)"/>
+    <param if="$(arg record)" name="await_subscribers" value="1"/>  <!-- the recorder -->
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="trial_recorder"
-        args="-O $(arg output_dir)/trial.bag /coordinator/state /coordinator/result /observed_graph/graph
-              /observed_graph/markers /tf /tf_static /joint_states /camera/front/camera_info /clock"/>
+  <group if="$(arg record)">
+    <group if="$(arg record_images)">
+      <node pkg="topic_tools" type="throttle" name="front_image_throttle"
+            args="messages /camera/front/rgb/image_raw $(arg image_rate) /camera/front/rgb/image_throttled"/>
+      <node pkg="topic_tools" type="throttle" name="left_image_throttle"
+            args="messages /camera/left/rgb/image_raw $(arg image_rate) /camera/left/rgb/image_throttled"/>
+      <node pkg="topic_tools" type="throttle" name="right_image_throttle"
+            args="messages /camera/right/rgb/image_raw $(arg image_rate) /camera/right/rgb/image_throttled"/>
+    </group>
+    <node pkg="rosbag" type="record" name="trial_recorder"
+          args="-O $(arg output_dir)/trial.bag /coordinator/state /coordinator/result /coordinator/plan /coordinator/markers
+                /grounding/result /grounding/markers /observed_graph/graph /observed_graph/markers /sim_bridge/robot_markers
+                /tf /tf_static /joint_states /clock /camera/front/camera_info /camera/left/camera_info /camera/right/camera_info
+                /camera/front/rgb/image_throttled /camera/left/rgb/image_throttled /camera/right/rgb/image_throttled"/>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find grab_tamp)/config/rviz/grab_tamp.rviz"/>
 </launch>

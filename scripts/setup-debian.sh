@@ -13,18 +13,20 @@ PACKAGES=(
   python3-rosmaster python3-rospy python3-rosnode python3-rostopic python3-rosservice rosbash
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-visualization-msgs ros-trajectory-msgs
   ros-actionlib-msgs ros-std-srvs python3-std-msgs python3-rosgraph-msgs
+  python3-geometry-msgs python3-sensor-msgs python3-trajectory-msgs python3-visualization-msgs python3-actionlib-msgs
+  python3-std-srvs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev
   libtrajectory-msgs-dev libstd-srvs-dev
   libactionlib-dev libactionlib-msgs-dev python3-actionlib-msgs libros-rosgraph-msgs-dev
   libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev libtf2-msgs-dev
-  rviz colcon python3-colcon-ros python3-catkin-pkg
+  rviz topic-tools colcon python3-colcon-ros python3-catkin-pkg
   # algorithms and data
   libeigen3-dev libmujoco-dev libpcl-dev libompl-dev libfcl-dev libopencv-dev
   libyaml-cpp-dev nlohmann-json3-dev libcurl4-openssl-dev
   # headless rendering
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri xvfb
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev python3-onnx python3-numpy python3-yaml
+  libgtest-dev libgmock-dev libbenchmark-dev python3-onnx python3-numpy python3-yaml imagemagick
 )
 
 apt_retry() {

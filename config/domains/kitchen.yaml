@@ -23,6 +23,7 @@ openable_predicate: openable
 constants:                    # names of the spec and the scene that are not observed objects
   coffee: substance
   water: substance
+  milk: substance             # no object of the scenes provides it
   soup: substance
   person_1: person
   person_2: person

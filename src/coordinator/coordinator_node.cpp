@@ -9,11 +9,14 @@
 // but no plan), EXECUTION_FAILURE (the failing step and why), ERROR (which
 // node, why). Every transition is published on ~state with its evidence;
 // every call has a timeout, so a dead or hung node ends the trial as ERROR.
+// The plan goes out latched on ~plan; ~markers shows the state and the plan,
+// with the step being executed, over the scene in rviz.
 // The trial record is written to ~output_dir/trial.json, published latched
 // on ~result, and the node exits.
 // Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
 // binary), ~inspection_order (fm | fixed), ~output_dir, ~call_timeout and
-// ~execution_timeout (wall seconds).
+// ~execution_timeout (wall seconds), ~await_subscribers (how many listeners
+// of ~state, a recorder, to wait for before starting).
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 
@@ -36,6 +39,8 @@
 #include <nlohmann/json.hpp>
 
 #include "conversions.h"
+#include "grounding_markers.h"
+#include "markers.h"
 
 namespace {
 
@@ -68,6 +73,7 @@ std::string atomText(const std::string& name, const std::vector<std::string>& ar
 struct Settings {
   std::string domain = "kitchen", goal_text, level = "binary", inspection_order = "fm", output_dir;
   double call_timeout = 60.0, execution_timeout = 1800.0;
+  int await_subscribers = 0;  // on ~state before the trial starts: a recorder that must see it all
 };
 
 // A node that did not answer in time, or answered with an error: the trial ends as ERROR.
@@ -79,10 +85,13 @@ class Coordinator {
  public:
   Coordinator(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings)
       : nh_(nh), settings_(std::move(settings)), state_pub_(private_nh.advertise<TrialState>("state", 20, true)),
-        result_pub_(private_nh.advertise<TrialResult>("result", 1, true)) {}
+        result_pub_(private_nh.advertise<TrialResult>("result", 1, true)),
+        plan_pub_(private_nh.advertise<Plan>("plan", 1, true)),
+        markers_pub_(private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)) {}
 
   // Runs the trial to its outcome; returns it.
   std::string run() {
+    awaitSubscribers();
     const auto start = Clock::now();
     State state = State::ProposeSpec;
     try {
@@ -103,6 +112,18 @@ class Coordinator {
  private:
   using Clock = std::chrono::steady_clock;
   static double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+  void awaitSubscribers() const {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.call_timeout);
+    while (static_cast<int>(state_pub_.getNumSubscribers()) < settings_.await_subscribers && ros::ok()) {
+      if (ros::WallTime::now() > deadline) {
+        ROS_WARN("coordinator: ~state has %u of %d subscribers after %.0f s; starting anyway", state_pub_.getNumSubscribers(),
+                 settings_.await_subscribers, settings_.call_timeout);
+        return;
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+  }
 
   // One state of Algorithm 1; returns the next.
   State step(State state) {
@@ -205,6 +226,7 @@ class Coordinator {
       return State::Done;
     }
     plan_ = response.plan;
+    plan_pub_.publish(plan_);
     return State::Execute;
   }
 
@@ -215,6 +237,7 @@ class Coordinator {
     goal.plan = plan_;
     client.sendGoal(goal, ExecuteClient::SimpleDoneCallback(), ExecuteClient::SimpleActiveCallback(),
                     [this](const ExecutePlanFeedbackConstPtr& feedback) {
+                      executing_step_ = static_cast<int>(feedback->step);
                       publish(State::Execute, "step " + std::to_string(feedback->step + 1) + " (" + feedback->action + "): " + feedback->phase);
                     });
     if (!client.waitForResult(ros::Duration(settings_.execution_timeout))) {
@@ -267,7 +290,30 @@ class Coordinator {
     msg.checks = checks_;
     msg.region = region;
     state_pub_.publish(msg);
+    markers_pub_.publish(trialMarkers(msg));
     ROS_INFO("coordinator: %s: %s", msg.state.c_str(), detail.c_str());
+  }
+
+  // The state over the scene and, beside it, the plan with the step being executed marked.
+  visualization_msgs::MarkerArray trialMarkers(const TrialState& state) const {
+    visualization_msgs::MarkerArray array;
+    auto status = nodes::makeMarker(kWorldFrame, "trial_state", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
+    status.pose.position = nodes::pointOver(graph_, kStateHeight);
+    status.scale.z = 0.07;
+    status.color = nodes::colour(1, 1, 1);
+    status.text = state.state + ": " + state.detail.substr(0, 80);
+    array.markers.push_back(status);
+    if (plan_.steps.empty()) return array;
+    auto plan = nodes::makeMarker(kWorldFrame, "plan", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
+    plan.pose.position = nodes::pointOver(graph_, kPlanHeight);
+    plan.pose.position.y = nodes::extentOf(graph_).min_y - kPlanBeside;  // on the right, seen from behind the robot
+    plan.scale.z = 0.04;
+    plan.color = nodes::colour(1.0f, 1.0f, 0.6f);
+    for (size_t i = 0; i < plan_.steps.size(); ++i)
+      plan.text += (static_cast<int>(i) == executing_step_ ? "> " : "  ") + std::to_string(i + 1) + " " +
+                   atomText(plan_.steps[i].action, plan_.steps[i].args) + "\n";
+    array.markers.push_back(plan);
+    return array;
   }
 
   void finish(const std::string& outcome, const std::string& reason) {
@@ -305,7 +351,10 @@ class Coordinator {
 
   ros::NodeHandle& nh_;
   Settings settings_;
-  ros::Publisher state_pub_, result_pub_;
+  static constexpr const char* kWorldFrame = "world";
+  static constexpr double kStateHeight = 1.75, kPlanHeight = 1.0, kPlanBeside = 0.9;  // metres
+  ros::Publisher state_pub_, result_pub_, plan_pub_, markers_pub_;
+  int executing_step_ = -1;
   TaskSpec spec_;
   ObservedGraph graph_;
   GroundingResult grounding_;
@@ -329,6 +378,7 @@ int main(int argc, char** argv) {
   settings.output_dir = private_nh.param("output_dir", settings.output_dir);
   settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);
   settings.execution_timeout = private_nh.param("execution_timeout", settings.execution_timeout);
+  settings.await_subscribers = private_nh.param("await_subscribers", settings.await_subscribers);
   if (settings.level != "semantic" && settings.level != "unary" && settings.level != "binary") {
     ROS_FATAL("coordinator: ~verification_level: '%s' is not semantic, unary or binary", settings.level.c_str());
     return 2;

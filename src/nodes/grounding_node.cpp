@@ -1,12 +1,15 @@
-// grounding: the verification + joint-assignment service (~ground).
+// grounding: the verification + joint-assignment service (~ground). The
+// last result is published latched on ~result, and drawn for rviz on
+// ~markers (G_F over the scene, phi* coloured by verification).
 // Thresholds and settings are ROS parameters (~predicate_config,
 // ~grounding_config), loaded from config/predicates.yaml and
-// config/grounding.yaml by the launch file.
+// config/grounding.yaml by the launch file; ~world_frame names the graph's frame.
 #include <ros/ros.h>
 
 #include <grab_tamp/Ground.h>
 
 #include "conversions.h"
+#include "grounding_markers.h"
 
 namespace {
 
@@ -14,8 +17,12 @@ using namespace grab_tamp;
 
 class GroundingNode {
  public:
-  GroundingNode(core::PredicateRegistry predicates, core::GroundingSettings settings, core::VerificationLevel level)
-      : predicates_(std::move(predicates)), settings_(settings), default_level_(level) {}
+  GroundingNode(ros::NodeHandle& private_nh, core::PredicateRegistry predicates, core::GroundingSettings settings,
+                core::VerificationLevel level)
+      : predicates_(std::move(predicates)), settings_(settings), default_level_(level),
+        world_frame_(private_nh.param<std::string>("world_frame", "world")),
+        result_topic_(private_nh.advertise<GroundingResult>("result", 1, true)),
+        markers_(private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)) {}
 
   bool ground(Ground::Request& request, Ground::Response& response) {
     const auto level = request.level.empty() ? std::optional(default_level_) : core::parseLevel(request.level);
@@ -31,6 +38,8 @@ class GroundingNode {
       response.result = nodes::toMsg(spec, graph, outcome);
       response.result.header.stamp = ros::Time::now();
       response.success = true;
+      result_topic_.publish(response.result);
+      markers_.publish(nodes::groundingMarkers(spec, request.graph, response.result, world_frame_));
       ROS_INFO("grounding: %s at level %s (%zu semantic, %zu unary, %zu binary checks)",
                outcome.sufficient ? "sufficient" : "not sufficient", core::levelName(*level), outcome.checks.semantic,
                outcome.checks.unary, outcome.checks.binary);
@@ -46,6 +55,8 @@ class GroundingNode {
   core::PredicateRegistry predicates_;
   core::GroundingSettings settings_;
   core::VerificationLevel default_level_;
+  std::string world_frame_;
+  ros::Publisher result_topic_, markers_;
 };
 
 }  // namespace
@@ -62,7 +73,7 @@ int main(int argc, char** argv) {
   if (!level) ROS_FATAL("grounding: ~verification_level: unknown level '%s'", level_name.c_str());
   if (!predicates || !settings || !level) return 1;
 
-  GroundingNode node(std::move(*predicates), *settings, *level);
+  GroundingNode node(private_nh, std::move(*predicates), *settings, *level);
   ros::ServiceServer service = private_nh.advertiseService("ground", &GroundingNode::ground, &node);
   ROS_INFO("grounding: ready on %s", service.getService().c_str());
   ros::spin();

@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "conversions.h"
+#include "markers.h"
 #include "grab_tamp/perception/association.h"
 #include "grab_tamp/sim/scene.h"
 
@@ -27,14 +28,7 @@ using namespace grab_tamp;
 
 constexpr double kRegionAlpha = 0.25;
 
-std_msgs::ColorRGBA colour(float r, float g, float b, float a) {
-  std_msgs::ColorRGBA c;
-  c.r = r;
-  c.g = g;
-  c.b = b;
-  c.a = a;
-  return c;
-}
+using nodes::colour;
 
 class ObservedGraphNode {
  public:
@@ -107,22 +101,12 @@ class ObservedGraphNode {
   }
 
   visualization_msgs::Marker marker(const std::string& ns, int id, int type) const {
-    visualization_msgs::Marker m;
-    m.header.frame_id = world_frame_;
-    m.header.stamp = ros::Time::now();
-    m.ns = ns;
-    m.id = id;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    return m;
+    return nodes::makeMarker(world_frame_, ns, id, type);
   }
 
   visualization_msgs::MarkerArray markersOf(const ObservedGraph& graph, const std::vector<core::RegionVolume>& volumes) const {
     visualization_msgs::MarkerArray array;
-    visualization_msgs::Marker clear_all;
-    clear_all.action = visualization_msgs::Marker::DELETEALL;
-    array.markers.push_back(clear_all);
+    array.markers.push_back(nodes::deleteAllMarkers());
     int id = 0;
     for (const auto& object : graph.objects) {
       auto box = marker("objects", id, visualization_msgs::Marker::CUBE);

@@ -1,5 +1,6 @@
 // sim_bridge: the MuJoCo world as a ROS node. Publishes /clock (sim time),
-// /tf (world -> base_link, region_<id> floor frames), /joint_states and,
+// /tf (the robot's links from world -> base_link, region_<id> floor frames),
+// ~robot_markers (the robot's geometry on its links, latched), /joint_states and,
 // per scene camera, /camera/<view>/{rgb,depth,segmentation}/image_raw and
 // camera_info, with latched /camera/instance_labels for the segmentation
 // (the sim detector's input). Services ~reset,
@@ -35,6 +36,8 @@
 #include <thread>
 
 #include "grab_tamp/sim/goal_checker.h"
+#include "grab_tamp/sim/robot_links.h"
+#include "markers.h"
 
 namespace {
 
@@ -50,10 +53,10 @@ struct Settings {
 };
 
 geometry_msgs::TransformStamped transformMsg(const std::string& child, const double position[3], const double quaternion[4],
-                                             const ros::Time& stamp) {
+                                             const ros::Time& stamp, const std::string& parent = "world") {
   geometry_msgs::TransformStamped frame;
   frame.header.stamp = stamp;
-  frame.header.frame_id = "world";
+  frame.header.frame_id = parent;
   frame.child_frame_id = child;
   frame.transform.translation.x = position[0];
   frame.transform.translation.y = position[1];
@@ -108,6 +111,57 @@ sensor_msgs::CameraInfo cameraInfo(const sim::Intrinsics& k, const ros::Time& st
   return info;
 }
 
+void setPose(geometry_msgs::Pose& pose, const sim::Pose& from) {
+  pose.position.x = from.position[0];
+  pose.position.y = from.position[1];
+  pose.position.z = from.position[2];
+  pose.orientation.w = from.quaternion[0];
+  pose.orientation.x = from.quaternion[1];
+  pose.orientation.y = from.quaternion[2];
+  pose.orientation.z = from.quaternion[3];
+}
+
+// The robot's geoms as markers locked to its link frames. A capsule is a
+// cylinder with a sphere on each end (rviz has no capsule).
+visualization_msgs::MarkerArray robotMarkers(const std::vector<sim::LinkShape>& shapes) {
+  visualization_msgs::MarkerArray array;
+  array.markers.push_back(nodes::deleteAllMarkers());
+  int id = 0;
+  const auto add = [&](const sim::LinkShape& shape, int type, const double offset_z, const double scale[3]) {
+    auto m = nodes::makeMarker(shape.frame, "robot", id++, type);
+    m.header.stamp = ros::Time();
+    m.frame_locked = true;
+    setPose(m.pose, shape.in_link);
+    double along_z[3] = {0, 0, offset_z}, offset[3];
+    mju_rotVecQuat(offset, along_z, shape.in_link.quaternion);
+    m.pose.position.x += offset[0];
+    m.pose.position.y += offset[1];
+    m.pose.position.z += offset[2];
+    m.scale.x = scale[0];
+    m.scale.y = scale[1];
+    m.scale.z = scale[2];
+    m.color = nodes::colour(shape.rgba[0], shape.rgba[1], shape.rgba[2], shape.rgba[3]);
+    array.markers.push_back(m);
+  };
+  using visualization_msgs::Marker;
+  for (const auto& shape : shapes) {
+    const double* h = shape.half_extents;
+    const double box[3] = {2 * h[0], 2 * h[1], 2 * h[2]}, rod[3] = {2 * h[0], 2 * h[0], 2 * h[1]},
+                 ball[3] = {2 * h[0], 2 * h[0], 2 * h[0]};
+    switch (shape.type) {
+      case sim::ShapeType::Box: add(shape, Marker::CUBE, 0, box); break;
+      case sim::ShapeType::Cylinder: add(shape, Marker::CYLINDER, 0, rod); break;
+      case sim::ShapeType::Sphere: add(shape, Marker::SPHERE, 0, ball); break;
+      case sim::ShapeType::Capsule:
+        add(shape, Marker::CYLINDER, 0, rod);
+        add(shape, Marker::SPHERE, h[1], ball);
+        add(shape, Marker::SPHERE, -h[1], ball);
+        break;
+    }
+  }
+  return array;
+}
+
 class SimBridge {
  public:
   SimBridge(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings)
@@ -116,6 +170,7 @@ class SimBridge {
         clock_(nh.advertise<rosgraph_msgs::Clock>("/clock", 10)),
         joints_(nh.advertise<sensor_msgs::JointState>("/joint_states", 10)),
         instance_labels_(nh.advertise<InstanceLabels>("/camera/instance_labels", 1, true)),
+        robot_markers_(private_nh.advertise<visualization_msgs::MarkerArray>("robot_markers", 1, true)),
         arm_(private_nh, "arm", [this](const auto& goal) { followTrajectory(goal, arm_, "arm"); }, false),
         base_(private_nh, "base", [this](const auto& goal) { followTrajectory(goal, base_, "base"); }, false),
         gripper_(private_nh, "gripper", [this](const auto& goal) { grip(goal); }, false) {
@@ -169,6 +224,7 @@ class SimBridge {
     depth_noise_.seed(seed);
     publishCameraFrames();
     publishInstanceLabels();
+    robot_markers_.publish(robotMarkers(sim::robotShapes(world_->model())));
     ROS_INFO("sim_bridge: %s/%s, seed %u: %d bodies, %d actuators", settings_.domain.c_str(), variant.c_str(), seed,
              world_->model()->nbody, world_->model()->nu);
   }
@@ -226,17 +282,9 @@ class SimBridge {
       state.velocity.push_back(world_->data()->qvel[model->jnt_dofadr[j]]);
     }
     joints_.publish(state);
-    geometry_msgs::TransformStamped base;
-    base.header.stamp = now();
-    base.header.frame_id = "world";
-    base.child_frame_id = "base_link";
-    base.transform.translation.x = world_->jointPosition("base_x");
-    base.transform.translation.y = world_->jointPosition("base_y");
-    const double yaw = world_->jointPosition("base_yaw");
-    base.transform.rotation.z = std::sin(yaw / 2);
-    base.transform.rotation.w = std::cos(yaw / 2);
     auto frames = regionFrames();
-    frames.push_back(base);
+    for (const auto& link : sim::robotLinks(model, world_->data()))
+      frames.push_back(transformMsg(link.frame, link.in_parent.position, link.in_parent.quaternion, now(), link.parent));
     frames.push_back(cameraFrame("head_camera"));
     tf_.sendTransform(frames);
   }
@@ -426,7 +474,7 @@ class SimBridge {
     bool done = false;
   };
   std::map<std::string, ActiveTrajectory> active_;  // by action: arm, base
-  ros::Publisher clock_, joints_, instance_labels_;
+  ros::Publisher clock_, joints_, instance_labels_, robot_markers_;
   std::vector<ros::Publisher> rgb_, depth_, info_, segmentation_;
   std::mt19937 depth_noise_;
   std::vector<ros::ServiceServer> services_;

@@ -25,6 +25,7 @@ add_library(grab_tamp_sim
   src/sim_world.cpp
   src/process_model.cpp
   src/goal_checker.cpp
+  src/robot_links.cpp
 )
 target_include_directories(grab_tamp_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -6,7 +6,13 @@
 #include <grab_tamp/TrialResult.h>
 #include <grab_tamp/TrialState.h>
 
+#include <ros/network.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+
+#include <chrono>
+#include <csignal>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -20,12 +26,16 @@ struct Trial {
   std::set<std::string> states;
 };
 
-// Waits for the trial's outcome; the states seen on ~state on the way.
-Trial awaitTrial(const std::string& output_dir) {
+// Waits for the trial's outcome; the states seen on ~state on the way, each
+// also handed to `on_state`.
+Trial awaitTrial(const std::string& output_dir, std::function<void(const grab_tamp::TrialState&)> on_state = {}) {
   ros::NodeHandle nh;
   Trial trial;
   const auto subscriber = nh.subscribe<grab_tamp::TrialState>(
-      "/coordinator/state", 100, [&](const grab_tamp::TrialStateConstPtr& state) { trial.states.insert(state->state); });
+      "/coordinator/state", 100, [&](const grab_tamp::TrialStateConstPtr& state) {
+        trial.states.insert(state->state);
+        if (on_state) on_state(*state);
+      });
   const auto result = ros::topic::waitForMessage<grab_tamp::TrialResult>("/coordinator/result", ros::Duration(500.0));
   EXPECT_TRUE(result) << "the trial ended without a result";
   if (!result) return trial;
@@ -63,6 +73,56 @@ TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
   }
   if (trial.result.outcome == "EXECUTION_FAILURE")
     EXPECT_NE(trial.result.reason.find("step "), std::string::npos) << "the failure names no step: " << trial.result.reason;
+}
+
+TEST(Trial, AGoalNoObjectCanMeetIsAPlanningFailureWithItsReason) {
+  // The spec asks for milk in each coffee, and no role for a milk source.
+  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_planning_failure");
+  EXPECT_EQ(trial.result.outcome, "PLANNING_FAILURE") << trial.result.reason;
+  EXPECT_NE(trial.result.reason.find("goal_unreachable"), std::string::npos) << trial.result.reason;
+  EXPECT_NE(trial.result.reason.find("milk"), std::string::npos) << trial.result.reason;
+  EXPECT_NE(trial.result.reason.find("Missing: (provides "), std::string::npos) << trial.result.reason;
+  EXPECT_GE(trial.record["phi_star"].size(), 9u) << "every role grounds: " << trial.record["phi_star"].dump();
+  EXPECT_TRUE(trial.record["plan"].empty());
+  EXPECT_TRUE(trial.states.count("PLAN"));
+  EXPECT_FALSE(trial.states.count("EXECUTE"));
+}
+
+// The pid a node reports over its XML-RPC API, or -1.
+int pidOf(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, true)) return -1;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue pid_args, pid_result;
+  pid_args[0] = ros::this_node::getName();
+  if (!client.execute("getPid", pid_args, pid_result) || pid_result.size() < 3) return -1;
+  return static_cast<int>(pid_result[2]);
+}
+
+TEST(Trial, APerceptionNodeKilledMidTrialEndsItAsErrorWithinItsTimeout) {
+  // Killed (SIGKILL, as a crash) once the first grounding asked for more regions.
+  const double call_timeout = 10.0;  // trial_perception_killed.test
+  std::chrono::steady_clock::time_point killed_at;
+  bool killed = false;
+  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_perception_killed", [&](const grab_tamp::TrialState& state) {
+    if (killed || state.state != "VERIFY_AND_GROUND") return;
+    const int pid = pidOf("/perception");
+    ASSERT_GT(pid, 0) << "no pid for /perception";
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    killed_at = std::chrono::steady_clock::now();
+    killed = true;
+  });
+  ASSERT_TRUE(killed);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  EXPECT_EQ(trial.result.outcome, "ERROR") << trial.result.reason;
+  EXPECT_EQ(trial.result.reason.rfind("perception: ", 0), 0u) << "the reason names another node: " << trial.result.reason;
+  EXPECT_LT(seconds, 2 * call_timeout + 10) << "the trial outlived its timeouts";
+  EXPECT_FALSE(trial.record["regions_inspected"].empty()) << "the kill came before the first inspection";
 }
 
 }  // namespace

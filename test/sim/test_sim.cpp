@@ -2,12 +2,15 @@
 // model, and headless rendering (RGB, metric depth, segmentation).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "grab_tamp/core/document.h"
 #include "grab_tamp/sim/mujoco_model.h"
 #include "grab_tamp/sim/offscreen_renderer.h"
+#include "grab_tamp/sim/robot_links.h"
 
 namespace grab_tamp::test {
 namespace {
@@ -74,6 +77,41 @@ TEST(RobotModel, TheBaseDrivesToItsTargets) {
   for (int step = 0; step < 3000; ++step) mj_step(model.get(), data.get());  // 6 s
   for (const auto& [name, target] : targets)
     EXPECT_NEAR(data->qpos[model->jnt_qposadr[requireId(model.get(), mjOBJ_JOINT, name)]], target, 0.02) << name;
+}
+
+TEST(RobotLinks, ComposingTheTreeGivesEveryBodysWorldPose) {
+  const ModelPtr model = robotScene();
+  DataPtr data(mj_makeData(model.get()));
+  const std::vector<std::pair<std::string, double>> posture{{"base_x", 0.4}, {"base_yaw", 0.7}, {"arm_2", -0.6}, {"arm_4", 1.2}};
+  for (const auto& [joint, position] : posture)
+    data->qpos[model->jnt_qposadr[requireId(model.get(), mjOBJ_JOINT, joint)]] = position;
+  mj_kinematics(model.get(), data.get());
+
+  const std::vector<RobotLink> links = robotLinks(model.get(), data.get());
+  ASSERT_EQ(links.front().frame, kRobotRootFrame);
+  EXPECT_EQ(links.front().parent, "world");
+  std::map<std::string, Pose> in_world{{"world", Pose{}}};
+  for (const RobotLink& link : links) {
+    ASSERT_TRUE(in_world.count(link.parent)) << link.frame << " comes before its parent " << link.parent;
+    const Pose& parent = in_world[link.parent];
+    Pose& pose = in_world[link.frame];
+    mju_mulPose(pose.position, pose.quaternion, parent.position, parent.quaternion, link.in_parent.position,
+                link.in_parent.quaternion);
+  }
+  for (const char* body : {"torso", "forearm", "finger_left"}) {
+    const int id = requireId(model.get(), mjOBJ_BODY, body);
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(in_world[body].position[axis], data->xpos[3 * id + axis], 1e-9) << body;
+    EXPECT_NEAR(std::abs(mju_dot(in_world[body].quaternion, data->xquat + 4 * id, 4)), 1.0, 1e-9) << body;
+  }
+  EXPECT_FALSE(in_world.count("floor"));
+
+  const std::vector<LinkShape> shapes = robotShapes(model.get());
+  const auto pad = std::find_if(shapes.begin(), shapes.end(), [](const LinkShape& s) {
+    return s.frame == "finger_left" && s.type == ShapeType::Box;
+  });
+  ASSERT_NE(pad, shapes.end());
+  EXPECT_DOUBLE_EQ(pad->half_extents[0], 0.035);
+  EXPECT_EQ(std::count_if(shapes.begin(), shapes.end(), [](const LinkShape& s) { return s.type == ShapeType::Capsule; }), 3);
 }
 
 TEST(MujocoModel, MalformedModelsAndMissingNamesAreErrorsNotExits) {
