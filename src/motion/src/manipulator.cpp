@@ -11,14 +11,20 @@ constexpr double kMaxStraightJump = 0.2;  // radians any joint may turn between 
 constexpr double kLift = 0.12;          // how high a picked object is lifted
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
+constexpr double kPastLimit = 0.05;     // radians past a joint limit that count as at it
 constexpr int kStandingSamples = 120;
-constexpr int kStandAttempts = 3;
+constexpr int kStandAttempts = 3;      // stands chosen again after the base stopped off its goal
 constexpr int kGoalAttempts = 3;       // arm configurations tried for one hand pose when planning times out
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
-constexpr double kEscape = 0.05;
-constexpr double kNudge = 0.02;        // steps of the search for a free base pose next to a stuck one        // how far the hand rises out of a start in collision      // stands chosen again after the base stopped off its goal
-constexpr int kFreeIkAttempts = 3;
-const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame      // IK from the given seed, the rest posture, a random one
+constexpr double kEscape = 0.05;       // how far the hand rises out of a start in collision
+constexpr double kNudge = 0.02;        // steps of the search for a free base pose next to a stuck one
+constexpr double kArmNudge = 0.1;      // radians per joint of the search for a free arm configuration next to a stuck one
+constexpr int kArmNudgeSamples = 60;
+constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest posture, a random one
+const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame
+// Close to a counter the rest posture's hand (0.94 m) is in it: the base
+// first backs off by one of these (metres) to tuck the arm.
+const double kBackOffs[] = {0.1, 0.2, 0.3};
 // The fingers close this far under the perceived width: they press the
 // object and centre a thin one between them, but a thin wall, squeezed harder,
 // lets the pads through.
@@ -137,6 +143,27 @@ Eigen::VectorXd Manipulator::drivingPosture(const Eigen::VectorXd& arm) const {
   return carry_posture_ ? *carry_posture_ : arm;
 }
 
+Outcome Manipulator::tuckArm() {
+  sync();
+  const Eigen::VectorXd arm = kinematics_->arm(), tuck = drivingPosture(arm);
+  const BasePose base = kinematics_->base();
+  if (collisions_->armInCollision(tuck)) {
+    for (const double back : kBackOffs) {
+      const BasePose behind{base.x - back * std::cos(base.yaw), base.y - back * std::sin(base.yaw), base.yaw};
+      kinematics_->setBase(behind);
+      const bool tuck_fits = !collisions_->armInCollision(tuck);
+      kinematics_->setBase(base);
+      kinematics_->setArm(arm);
+      if (!tuck_fits) continue;
+      const BasePath path = planner_->planBase(behind, BaseBounds{});
+      if (path.status != PlanStatus::Solved) continue;
+      followBasePath(path.waypoints);
+      break;
+    }
+  }
+  return moveArmTo(tuck);
+}
+
 void Manipulator::chooseCarryPosture() {
   sync();
   const BasePose base = kinematics_->base();
@@ -152,7 +179,7 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
   sync();
   const BasePose start = kinematics_->base();
   if (std::hypot(goal.x - start.x, goal.y - start.y) + std::abs(goal.yaw - start.yaw) < kCloseEnough) return {};
-  const Outcome tucked = moveArmTo(drivingPosture(kinematics_->arm()));
+  const Outcome tucked = tuckArm();
   if (!tucked) return tucked;
   BasePath path = planner_->planBase(goal, BaseBounds{});
   if (path.status == PlanStatus::StartInCollision) {
@@ -192,20 +219,52 @@ std::optional<BasePose> Manipulator::freeBaseNear(const BasePose& base) {
   return found;
 }
 
-Outcome Manipulator::moveArmTo(const Eigen::VectorXd& goal) {
+std::optional<Eigen::VectorXd> Manipulator::freeArmNear(const Eigen::VectorXd& arm) {
+  std::uniform_real_distribution<double> turn(-kArmNudge, kArmNudge);
+  std::optional<Eigen::VectorXd> nearest;
+  for (int sample = 0; sample < kArmNudgeSamples; ++sample) {
+    Eigen::VectorXd q = arm;
+    for (int i = 0; i < q.size(); ++i) q[i] += turn(rng_);
+    q = q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
+    if ((!nearest || (q - arm).norm() < (*nearest - arm).norm()) && !collisions_->armInCollision(q)) nearest = q;
+  }
+  kinematics_->setArm(arm);
+  return nearest;
+}
+
+Outcome Manipulator::moveArmTo(const Eigen::VectorXd& wanted) {
   sync();
-  // Pushed by a contact, a joint may stand a hair past its limit: the planner starts from within.
-  const Eigen::VectorXd start = kinematics_->arm().cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
+  // Pushed by a contact, a joint may stand a hair past its limit (and so may
+  // a posture taken from the arm): the planner works within them.
+  const auto withinLimits = [&](const Eigen::VectorXd& q) {
+    return Eigen::VectorXd(q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits()));
+  };
+  const Eigen::VectorXd start = withinLimits(kinematics_->arm()), goal = withinLimits(wanted);
+  if ((goal - wanted).cwiseAbs().maxCoeff() > kPastLimit)
+    return failed(Failure::IkFailure, "arm: the goal lies past the joint limits");
   if ((goal - start).cwiseAbs().maxCoeff() < kCloseEnough) return {};
   JointPath path = planner_->planArm(start, goal);
   if (path.status == PlanStatus::StartInCollision && !escaping_) {
-    // Left within the margin of something (a rim just let go of): up and out first.
+    // Left within the margin of something (a rim just let go of, a cabinet
+    // overhead): out of it first, up, down or back towards the base.
     escaping_ = true;
-    Eigen::Isometry3d up = kinematics_->handPose(start);
-    up.translation().z() += kEscape;
-    const Outcome escaped = moveHandStraight(up);
+    const BasePose base = kinematics_->base();
+    const Eigen::Isometry3d hand = kinematics_->handPose(start);
+    const Eigen::Vector3d back = -Eigen::Vector3d(std::cos(base.yaw), std::sin(base.yaw), 0.0);
+    for (const Eigen::Vector3d& away : {Eigen::Vector3d(Eigen::Vector3d::UnitZ()), Eigen::Vector3d(-Eigen::Vector3d::UnitZ()), back}) {
+      Eigen::Isometry3d out = hand;
+      out.translation() += kEscape * away;
+      const bool moved_out = static_cast<bool>(moveHandStraight(out));
+      sync();
+      if (moved_out && !collisions_->armInCollision(withinLimits(kinematics_->arm()))) break;
+    }
+    // Within the margin of its own links (a wrist bent tight): a small turn of the joints out of it.
+    const Eigen::VectorXd now = withinLimits(kinematics_->arm());
+    if (collisions_->armInCollision(now))
+      if (const auto free = freeArmNear(now)) followArmPath({now, *free}, 1.0);
+    const Outcome moved = moveArmTo(goal);  // once: no escape from the escape
     escaping_ = false;
-    if (escaped) return moveArmTo(goal);
+    return moved;
   }
   if (path.status != PlanStatus::Solved)
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,

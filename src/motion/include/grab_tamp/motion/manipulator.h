@@ -115,6 +115,10 @@ class Manipulator {
   // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.
   std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
   Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
+  // The free configuration nearest `arm` of a few sampled within a small turn of each joint.
+  std::optional<Eigen::VectorXd> freeArmNear(const Eigen::VectorXd& arm);
+  // Into the driving posture; backs the base off first where the posture touches something.
+  Outcome tuckArm();
   IkSettings continuousIk() const;
   void followBasePath(const std::vector<BasePose>& poses);
   std::optional<BasePose> freeBaseNear(const BasePose& base);
