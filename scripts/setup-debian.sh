@@ -24,7 +24,7 @@ PACKAGES=(
   libeigen3-dev libmujoco-dev libpcl-dev libompl-dev libfcl-dev libopencv-dev
   libyaml-cpp-dev nlohmann-json3-dev libcurl4-openssl-dev
   # headless rendering
-  libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri xvfb
+  libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri xvfb xauth
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev python3-onnx python3-numpy python3-yaml imagemagick
 )

@@ -72,7 +72,8 @@ find_library(OSMESA_LIBRARY OSMesa)
 if(OSMESA_LIBRARY)
   set(SIM_SOURCES ${PROJECT_SOURCE_DIR}/src/sim/src)
   catkin_add_gtest(test_render_osmesa sim/test_sim.cpp
-    ${SIM_SOURCES}/gl_context_osmesa.cpp ${SIM_SOURCES}/mujoco_model.cpp ${SIM_SOURCES}/offscreen_renderer.cpp)
+    ${SIM_SOURCES}/gl_context_osmesa.cpp ${SIM_SOURCES}/mujoco_model.cpp ${SIM_SOURCES}/offscreen_renderer.cpp
+    ${SIM_SOURCES}/robot_links.cpp)
   target_include_directories(test_render_osmesa PRIVATE ${PROJECT_SOURCE_DIR}/src/sim/include ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(test_render_osmesa grab_tamp_core ${MUJOCO_LIBRARY} ${OSMESA_LIBRARY} ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_render_osmesa PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -43,7 +43,9 @@ Trial awaitTrial(const std::string& output_dir, std::function<void(const grab_ta
   trial.record = Json::parse(result->result_json);
   std::ifstream file(output_dir + "/trial.json");
   EXPECT_TRUE(file.good()) << "no trial.json in " << output_dir;
-  if (file.good()) EXPECT_EQ(Json::parse(file), trial.record);
+  if (file.good()) {
+    EXPECT_EQ(Json::parse(file), trial.record);
+  }
   return trial;
 }
 
@@ -71,8 +73,9 @@ TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
     EXPECT_TRUE(trial.states.count(stage)) << "no transition " << stage;
     EXPECT_TRUE(trial.record["stage_seconds"].contains(stage)) << stage;
   }
-  if (trial.result.outcome == "EXECUTION_FAILURE")
+  if (trial.result.outcome == "EXECUTION_FAILURE") {
     EXPECT_NE(trial.result.reason.find("step "), std::string::npos) << "the failure names no step: " << trial.result.reason;
+  }
 }
 
 TEST(Trial, AGoalNoObjectCanMeetIsAPlanningFailureWithItsReason) {
