@@ -18,8 +18,8 @@ constexpr int kGoalAttempts = 3;       // arm configurations tried for one hand 
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
 constexpr double kEscape = 0.05;       // how far the hand rises out of a start in collision
 constexpr double kNudge = 0.02;        // steps of the search for a free base pose next to a stuck one
-constexpr double kArmNudge = 0.1;      // radians per joint of the search for a free arm configuration next to a stuck one
-constexpr int kArmNudgeSamples = 60;
+const double kArmNudges[] = {0.1, 0.25, 0.5};  // radians per joint: the search for a free arm configuration next to a stuck one
+constexpr int kArmNudgeSamples = 40;           // per spread
 constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest posture, a random one
 const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame
 // Close to a counter the rest posture's hand (0.94 m) is in it: the base
@@ -144,6 +144,7 @@ Eigen::VectorXd Manipulator::drivingPosture(const Eigen::VectorXd& arm) const {
 }
 
 Outcome Manipulator::tuckArm() {
+  escapeCollision();  // the base cannot back off with an arm that touches something
   sync();
   const Eigen::VectorXd arm = kinematics_->arm(), tuck = drivingPosture(arm);
   const BasePose base = kinematics_->base();
@@ -220,48 +221,59 @@ std::optional<BasePose> Manipulator::freeBaseNear(const BasePose& base) {
 }
 
 std::optional<Eigen::VectorXd> Manipulator::freeArmNear(const Eigen::VectorXd& arm) {
-  std::uniform_real_distribution<double> turn(-kArmNudge, kArmNudge);
   std::optional<Eigen::VectorXd> nearest;
-  for (int sample = 0; sample < kArmNudgeSamples; ++sample) {
-    Eigen::VectorXd q = arm;
-    for (int i = 0; i < q.size(); ++i) q[i] += turn(rng_);
-    q = q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
-    if ((!nearest || (q - arm).norm() < (*nearest - arm).norm()) && !collisions_->armInCollision(q)) nearest = q;
+  for (const double spread : kArmNudges) {
+    std::uniform_real_distribution<double> turn(-spread, spread);
+    for (int sample = 0; sample < kArmNudgeSamples; ++sample) {
+      Eigen::VectorXd q = arm;
+      for (int i = 0; i < q.size(); ++i) q[i] += turn(rng_);
+      q = q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
+      if ((!nearest || (q - arm).norm() < (*nearest - arm).norm()) && !collisions_->armInCollision(q)) nearest = q;
+    }
+    if (nearest) break;
   }
   kinematics_->setArm(arm);
   return nearest;
+}
+
+Eigen::VectorXd Manipulator::withinLimits(const Eigen::VectorXd& q) const {
+  return q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
+}
+
+void Manipulator::escapeCollision() {
+  sync();
+  const Eigen::VectorXd start = withinLimits(kinematics_->arm());
+  if (!collisions_->armInCollision(start)) return;
+  // Within the margin of something (a rim just let go of, a cabinet
+  // overhead): out of it, up, down or back towards the base.
+  const BasePose base = kinematics_->base();
+  const Eigen::Isometry3d hand = kinematics_->handPose(start);
+  const Eigen::Vector3d back = -Eigen::Vector3d(std::cos(base.yaw), std::sin(base.yaw), 0.0);
+  for (const Eigen::Vector3d& away : {Eigen::Vector3d(Eigen::Vector3d::UnitZ()), Eigen::Vector3d(-Eigen::Vector3d::UnitZ()), back}) {
+    Eigen::Isometry3d out = hand;
+    out.translation() += kEscape * away;
+    const bool moved_out = static_cast<bool>(moveHandStraight(out));
+    sync();
+    if (moved_out && !collisions_->armInCollision(withinLimits(kinematics_->arm()))) return;
+  }
+  // Within the margin of its own links (a wrist bent tight): a small turn of the joints out of it.
+  const Eigen::VectorXd now = withinLimits(kinematics_->arm());
+  if (collisions_->armInCollision(now))
+    if (const auto free = freeArmNear(now)) followArmPath({now, *free}, 1.0);
 }
 
 Outcome Manipulator::moveArmTo(const Eigen::VectorXd& wanted) {
   sync();
   // Pushed by a contact, a joint may stand a hair past its limit (and so may
   // a posture taken from the arm): the planner works within them.
-  const auto withinLimits = [&](const Eigen::VectorXd& q) {
-    return Eigen::VectorXd(q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits()));
-  };
   const Eigen::VectorXd start = withinLimits(kinematics_->arm()), goal = withinLimits(wanted);
   if ((goal - wanted).cwiseAbs().maxCoeff() > kPastLimit)
     return failed(Failure::IkFailure, "arm: the goal lies past the joint limits");
   if ((goal - start).cwiseAbs().maxCoeff() < kCloseEnough) return {};
   JointPath path = planner_->planArm(start, goal);
   if (path.status == PlanStatus::StartInCollision && !escaping_) {
-    // Left within the margin of something (a rim just let go of, a cabinet
-    // overhead): out of it first, up, down or back towards the base.
     escaping_ = true;
-    const BasePose base = kinematics_->base();
-    const Eigen::Isometry3d hand = kinematics_->handPose(start);
-    const Eigen::Vector3d back = -Eigen::Vector3d(std::cos(base.yaw), std::sin(base.yaw), 0.0);
-    for (const Eigen::Vector3d& away : {Eigen::Vector3d(Eigen::Vector3d::UnitZ()), Eigen::Vector3d(-Eigen::Vector3d::UnitZ()), back}) {
-      Eigen::Isometry3d out = hand;
-      out.translation() += kEscape * away;
-      const bool moved_out = static_cast<bool>(moveHandStraight(out));
-      sync();
-      if (moved_out && !collisions_->armInCollision(withinLimits(kinematics_->arm()))) break;
-    }
-    // Within the margin of its own links (a wrist bent tight): a small turn of the joints out of it.
-    const Eigen::VectorXd now = withinLimits(kinematics_->arm());
-    if (collisions_->armInCollision(now))
-      if (const auto free = freeArmNear(now)) followArmPath({now, *free}, 1.0);
+    escapeCollision();
     const Outcome moved = moveArmTo(goal);  // once: no escape from the escape
     escaping_ = false;
     return moved;

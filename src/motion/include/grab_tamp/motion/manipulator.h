@@ -115,7 +115,12 @@ class Manipulator {
   // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.
   std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
   Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
-  // The free configuration nearest `arm` of a few sampled within a small turn of each joint.
+  Eigen::VectorXd withinLimits(const Eigen::VectorXd& q) const;
+  // Out of a contact the arm stands in (within the collision margin): the hand
+  // moves out of it, or the joints turn a little; nothing when it is free.
+  void escapeCollision();
+  // The free configuration nearest `arm` of a few sampled within a small turn
+  // of each joint, wider turns only when no small one is free.
   std::optional<Eigen::VectorXd> freeArmNear(const Eigen::VectorXd& arm);
   // Into the driving posture; backs the base off first where the posture touches something.
   Outcome tuckArm();
