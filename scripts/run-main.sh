@@ -19,6 +19,7 @@ set +u
 source "$repo/.ws/devel/setup.bash"
 set -u
 export ROS_LOG_DIR="$out/ros_log"
+: > "$out/trial.log"  # before tail follows it: the background launch may open it later
 roslaunch grab_tamp trial.launch domain:=kitchen variant:=k01_counter_and_d1 seed:=0 output_dir:="$out" \
   > "$out/trial.log" 2>&1 &
 launch=$!
