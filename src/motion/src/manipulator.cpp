@@ -16,7 +16,7 @@ constexpr int kStandingSamples = 120;
 constexpr int kStandAttempts = 3;      // stands chosen again after the base stopped off its goal
 constexpr int kGoalAttempts = 3;       // arm configurations tried for one hand pose when planning times out
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
-constexpr double kEscape = 0.05;       // how far the hand rises out of a start in collision
+constexpr double kEscape = 0.05;       // how far the hand moves out of a start in collision
 constexpr double kNudge = 0.02;        // steps of the search for a free base pose next to a stuck one
 const double kArmNudges[] = {0.1, 0.25, 0.5};  // radians per joint: the search for a free arm configuration next to a stuck one
 constexpr int kArmNudgeSamples = 40;           // per spread
@@ -227,7 +227,7 @@ std::optional<Eigen::VectorXd> Manipulator::freeArmNear(const Eigen::VectorXd& a
     for (int sample = 0; sample < kArmNudgeSamples; ++sample) {
       Eigen::VectorXd q = arm;
       for (int i = 0; i < q.size(); ++i) q[i] += turn(rng_);
-      q = q.cwiseMax(kinematics_->lowerLimits()).cwiseMin(kinematics_->upperLimits());
+      q = withinLimits(q);
       if ((!nearest || (q - arm).norm() < (*nearest - arm).norm()) && !collisions_->armInCollision(q)) nearest = q;
     }
     if (nearest) break;
