@@ -297,16 +297,17 @@ class Coordinator {
   // The state over the scene and, beside it, the plan with the step being executed marked.
   visualization_msgs::MarkerArray trialMarkers(const TrialState& state) const {
     visualization_msgs::MarkerArray array;
+    const nodes::SceneExtent extent = nodes::extentOf(graph_);
     auto status = nodes::makeMarker(kWorldFrame, "trial_state", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    status.pose.position = nodes::pointOver(graph_, kStateHeight);
+    status.pose.position = nodes::pointOver(extent, kStateHeight);
     status.scale.z = 0.07;
     status.color = nodes::colour(1, 1, 1);
     status.text = state.state + ": " + state.detail.substr(0, 80);
     array.markers.push_back(status);
     if (plan_.steps.empty()) return array;
     auto plan = nodes::makeMarker(kWorldFrame, "plan", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    plan.pose.position = nodes::pointOver(graph_, kPlanHeight);
-    plan.pose.position.y = nodes::extentOf(graph_).min_y - kPlanBeside;  // on the right, seen from behind the robot
+    plan.pose.position = nodes::pointOver(extent, kPlanHeight);
+    plan.pose.position.y = extent.min_y - kPlanBeside;  // on the right, seen from behind the robot
     plan.scale.z = 0.04;
     plan.color = nodes::colour(1.0f, 1.0f, 0.6f);
     for (size_t i = 0; i < plan_.steps.size(); ++i)

@@ -28,7 +28,7 @@ geometry_msgs::Point point(double x, double y, double z) {
 std::vector<geometry_msgs::Point> ringOver(const ObservedGraph& graph, size_t count) {
   const SceneExtent extent = extentOf(graph);
   const double radius = std::max(0.4, 0.5 * std::max(extent.max_x - extent.min_x, extent.max_y - extent.min_y));
-  const geometry_msgs::Point centre = pointOver(graph, kRingHeightAboveObjects);
+  const geometry_msgs::Point centre = pointOver(extent, kRingHeightAboveObjects);
   std::vector<geometry_msgs::Point> ring;
   for (size_t i = 0; i < count; ++i) {
     const double angle = 2 * M_PI * i / std::max<size_t>(count, 1);
@@ -61,8 +61,7 @@ SceneExtent extentOf(const ObservedGraph& graph) {
   return extent;
 }
 
-geometry_msgs::Point pointOver(const ObservedGraph& graph, double height) {
-  const SceneExtent extent = extentOf(graph);
+geometry_msgs::Point pointOver(const SceneExtent& extent, double height) {
   return point(0.5 * (extent.min_x + extent.max_x), 0.5 * (extent.min_y + extent.max_y), extent.level + height);
 }
 

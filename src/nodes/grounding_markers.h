@@ -27,7 +27,7 @@ struct SceneExtent {
 };
 SceneExtent extentOf(const ObservedGraph& graph);
 // The point `height` metres above the objects' median height, over their middle.
-geometry_msgs::Point pointOver(const ObservedGraph& graph, double height);
+geometry_msgs::Point pointOver(const SceneExtent& extent, double height);
 
 visualization_msgs::MarkerArray groundingMarkers(const core::TaskSpec& spec, const ObservedGraph& graph,
                                                  const GroundingResult& result, const std::string& frame);
