@@ -89,6 +89,20 @@ TEST(Geometry, StandingOnAKnownSurfaceGivesTheFullHeightWhenTheFootIsHidden) {
   EXPECT_NEAR(measured(upper, std::nullopt).extents.height->value, 0.08, 0.005);
 }
 
+// A mask dilated past the top of a pot on a counter reaches the floor far
+// behind: those points are background, not the pot's foot.
+TEST(Geometry, TheLowestObjectPointIgnoresBackgroundPastADepthEdge) {
+  ShapeSampler sampler(kSpacing, 0.0, 1);
+  sampler.cup(0, 0, 0.11, 0.16, 0.14, 0.004, false);
+  Cloud masked;
+  for (const auto& p : sampler.cloud()) masked.push_back(pcl::PointXYZ(p.x, p.y, p.z + 0.92f));
+  for (double y = -0.1; y <= 0.1; y += 0.005) masked.push_back(pcl::PointXYZ(1.8f, static_cast<float>(y), 0.0f));
+  const auto lowest = lowestObjectPoint(masked, settings().geometry);
+  ASSERT_TRUE(lowest.has_value());
+  EXPECT_NEAR(*lowest, 0.92, 0.005);  // a voxel centroid
+  EXPECT_FALSE(lowestObjectPoint(Cloud{}, settings().geometry).has_value());
+}
+
 TEST(Geometry, TooFewPointsGiveNoGeometry) {
   Cloud few;
   for (int i = 0; i < 5; ++i) few.push_back(pcl::PointXYZ(0.01f * i, 0, 0));

@@ -201,6 +201,8 @@ std::vector<pcl::PointIndices> euclideanClusters(const Cloud::Ptr& cloud, double
   return found;
 }
 
+namespace {
+
 // A mask that bleeds over a depth edge (a dilated border, a door panel in
 // front of the object) brings points of something else, apart from the
 // object's own: only the largest cluster is the object.
@@ -215,7 +217,12 @@ Cloud::Ptr largestCluster(const Cloud::Ptr& cloud, double tolerance) {
   return kept;
 }
 
-Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
+struct Voxels {
+  Cloud::Ptr cloud;
+  double cluster_tolerance;  // grows with the leaf: coarser voxels lie further apart
+};
+
+Voxels voxelized(const Cloud& cloud, const GeometrySettings& settings) {
   auto input = std::make_shared<Cloud>(cloud);
   auto voxels = std::make_shared<Cloud>();
   pcl::VoxelGrid<pcl::PointXYZ> grid;
@@ -228,16 +235,31 @@ Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
     grid.filter(*voxels);
     if (voxels->size() <= static_cast<size_t>(settings.max_points)) break;
   }
-  const double tolerance = std::max(settings.cluster_tolerance, kClusterLeaves * leaf);
-  if (settings.outlier_neighbours == 0 || voxels->size() <= static_cast<size_t>(settings.outlier_neighbours))
-    return largestCluster(voxels, tolerance);
+  return {voxels, std::max(settings.cluster_tolerance, kClusterLeaves * leaf)};
+}
+
+}  // namespace
+
+Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
+  const Voxels voxels = voxelized(cloud, settings);
+  if (settings.outlier_neighbours == 0 || voxels.cloud->size() <= static_cast<size_t>(settings.outlier_neighbours))
+    return largestCluster(voxels.cloud, voxels.cluster_tolerance);
   auto inliers = std::make_shared<Cloud>();
   pcl::StatisticalOutlierRemoval<pcl::PointXYZ> outliers;
-  outliers.setInputCloud(voxels);
+  outliers.setInputCloud(voxels.cloud);
   outliers.setMeanK(settings.outlier_neighbours);
   outliers.setStddevMulThresh(settings.outlier_stddev);
   outliers.filter(*inliers);
-  return largestCluster(inliers, tolerance);
+  return largestCluster(inliers, voxels.cluster_tolerance);
+}
+
+std::optional<float> lowestObjectPoint(const Cloud& cloud, const GeometrySettings& settings) {
+  if (cloud.empty()) return std::nullopt;
+  const Voxels voxels = voxelized(cloud, settings);
+  const Cloud::Ptr object = largestCluster(voxels.cloud, voxels.cluster_tolerance);
+  float lowest = INFINITY;
+  for (const auto& p : *object) lowest = std::min(lowest, p.z);
+  return lowest;
 }
 
 double pixelFootprint(const SensorFrame& frame, const Cloud& cloud) {

@@ -70,10 +70,9 @@ std::optional<double> median(std::vector<double> values) {
 std::optional<double> surfaceBelow(const SensorFrame& frame, const Detection& detection, const Cloud& cloud,
                                    const GeometrySettings& g) {
   const auto surface = surroundingSurfaceHeight(frame, detection.box, detection.mask, g.max_range);
-  if (!surface || cloud.empty()) return std::nullopt;
-  float lowest = INFINITY;
-  for (const auto& p : cloud) lowest = std::min(lowest, p.z);
-  if (lowest < *surface - g.surface_clearance || lowest > *surface + kMaxHiddenFoot) return std::nullopt;
+  if (!surface) return std::nullopt;
+  const auto lowest = lowestObjectPoint(cloud, g);
+  if (!lowest || *lowest < *surface - g.surface_clearance || *lowest > *surface + kMaxHiddenFoot) return std::nullopt;
   return surface;
 }
 
