@@ -14,6 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <ros/ros.h>
 
+#include <grab_tamp/CloseRegion.h>
 #include <grab_tamp/ExecutePlanAction.h>
 #include <grab_tamp/FollowJointTrajectoryAction.h>
 #include <grab_tamp/GetGraph.h>
@@ -51,6 +52,7 @@ class BridgeController : public motion::Controller {
       : arm_(settings.sim_bridge + "/arm", true), base_(settings.sim_bridge + "/base", true),
         gripper_(settings.sim_bridge + "/gripper", true),
         inspect_(nh.serviceClient<InspectRegion>(settings.sim_bridge + "/inspect_region")),
+        close_(nh.serviceClient<CloseRegion>(settings.sim_bridge + "/close_region")),
         state_(nh.serviceClient<GetWorldState>(settings.sim_bridge + "/world_state")), server_(server),
         timeout_(settings.action_timeout) {}
 
@@ -71,17 +73,10 @@ class BridgeController : public motion::Controller {
   std::string close(double width) override { return grip(width, true).object_id; }
 
   bool articulate(const std::string& region, bool open, std::string& reason) override {
-    if (!open) {
-      reason = "the simulator cannot close " + region;
-      return false;
-    }
-    InspectRegion call;
-    call.request.region = region;
-    if (!inspect_.call(call) || !call.response.success) {
-      reason = "the sim bridge did not open " + region + ": " + call.response.message;
-      return false;
-    }
-    return true;
+    std::string message;
+    const bool done = open ? callOn<InspectRegion>(inspect_, region, message) : callOn<CloseRegion>(close_, region, message);
+    if (!done) reason = "the sim bridge did not " + std::string(open ? "open " : "close ") + region + ": " + message;
+    return done;
   }
 
   std::vector<double> worldState() override {
@@ -91,6 +86,15 @@ class BridgeController : public motion::Controller {
   }
 
  private:
+  template <typename Service>
+  static bool callOn(ros::ServiceClient& client, const std::string& region, std::string& message) {
+    Service call;
+    call.request.region = region;
+    const bool done = client.call(call) && call.response.success;
+    message = call.response.message;
+    return done;
+  }
+
   template <typename Client, typename Goal>
   void send(Client& client, const Goal& goal, const std::string& what) {
     client.sendGoal(goal);
@@ -129,7 +133,7 @@ class BridgeController : public motion::Controller {
 
   TrajectoryClient arm_, base_;
   GripperClient gripper_;
-  ros::ServiceClient inspect_, state_;
+  ros::ServiceClient inspect_, close_, state_;
   ExecuteServer& server_;
   double timeout_;
 };

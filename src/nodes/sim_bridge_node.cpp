@@ -4,7 +4,7 @@
 // per scene camera, /camera/<view>/{rgb,depth,segmentation}/image_raw and
 // camera_info, with latched /camera/instance_labels for the segmentation
 // (the sim detector's input). Services ~reset,
-// ~inspect_region, ~world_state (qpos, for the motion executor's collision
+// ~inspect_region (open and render), ~close_region, ~world_state (qpos, for the motion executor's collision
 // world) and ~goal_status (evaluation only); actions ~arm and
 // ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
@@ -20,6 +20,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <grab_tamp/CloseRegion.h>
 #include <grab_tamp/FollowJointTrajectoryAction.h>
 #include <grab_tamp/GetWorldState.h>
 #include <grab_tamp/GoalStatus.h>
@@ -183,6 +184,7 @@ class SimBridge {
     }
     services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
     services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
+    services_.push_back(private_nh.advertiseService("close_region", &SimBridge::close, this));
     services_.push_back(private_nh.advertiseService("goal_status", &SimBridge::goalStatus, this));
     services_.push_back(private_nh.advertiseService("world_state", &SimBridge::worldState, this));
     arm_.start();
@@ -332,6 +334,17 @@ class SimBridge {
         response.depth.push_back(depthMsg(views[i], now(), frame));
         response.camera_info.push_back(cameraInfo(views[i].intrinsics, now(), frame));
       }
+      response.success = true;
+    } catch (const sim::SimError& error) {
+      response.message = error.what();
+    }
+    return true;
+  }
+
+  bool close(CloseRegion::Request& request, CloseRegion::Response& response) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      world_->closeRegion(request.region);
       response.success = true;
     } catch (const sim::SimError& error) {
       response.message = error.what();

@@ -11,6 +11,7 @@
 
 #include <grab_tamp/FollowJointTrajectoryAction.h>
 #include <grab_tamp/GoalStatus.h>
+#include <grab_tamp/CloseRegion.h>
 #include <grab_tamp/InspectRegion.h>
 #include <grab_tamp/Reset.h>
 
@@ -77,6 +78,21 @@ TEST(SimBridge, InspectingARegionOpensItAndReturnsFreshViews) {
   response = test::callService<InspectRegion>("/sim_bridge/inspect_region", request);
   EXPECT_FALSE(response.success);
   EXPECT_NE(response.message.find("there is no region 'D7' in kitchen"), std::string::npos) << response.message;
+}
+
+TEST(SimBridge, ARegionClosesAgain) {
+  CloseRegion::Request request;
+  request.region = "C1";
+  EXPECT_TRUE(test::callService<CloseRegion>("/sim_bridge/close_region", request).success);  // closed already: nothing to do
+  InspectRegion::Request open;
+  open.region = "C1";
+  ASSERT_TRUE(test::callService<InspectRegion>("/sim_bridge/inspect_region", open).success);
+  const CloseRegion::Response closed = test::callService<CloseRegion>("/sim_bridge/close_region", request);
+  EXPECT_TRUE(closed.success) << closed.message;
+  request.region = "D7";
+  const CloseRegion::Response unknown = test::callService<CloseRegion>("/sim_bridge/close_region", request);
+  EXPECT_FALSE(unknown.success);
+  EXPECT_NE(unknown.message.find("there is no region 'D7' in kitchen"), std::string::npos) << unknown.message;
 }
 
 TEST(SimBridge, TheArmFollowsATrajectory) {

@@ -74,6 +74,12 @@ TEST_P(EveryVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
     EXPECT_LT(std::abs(at[1] - site[1]), region.area[1] + 0.05) << object.id;
     EXPECT_GT(at[2], site[2] - 0.02) << object.id;
   }
+  // Closed again, as the scene began: the contents are hidden again and were carried back.
+  for (const auto& region : hidden_regions) world.closeRegion(region);
+  for (const auto& region : hidden_regions) EXPECT_FALSE(world.isOpen(region)) << region;
+  seen = seenObjects(world);
+  for (const auto& object : world.variant().objects)
+    EXPECT_EQ(seen.count(object.id) > 0, hidden_regions.count(object.region) == 0) << object.id << " after closing";
 }
 
 const std::vector<std::string> kDomains{"kitchen", "living_room", "workshop"};

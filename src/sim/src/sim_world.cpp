@@ -121,18 +121,24 @@ std::vector<int> SimWorld::objectsIn(const RegionSpec& region) {
   return bodies;
 }
 
-void SimWorld::openRegion(const std::string& id) {
+void SimWorld::openRegion(const std::string& id) { driveRegion(id, true); }
+
+void SimWorld::closeRegion(const std::string& id) { driveRegion(id, false); }
+
+void SimWorld::driveRegion(const std::string& id, bool open) {
   const RegionSpec* region = domain_.findRegion(id);
   if (!region) throw SimError("there is no region '" + id + "' in " + domain_.name);
-  if (region->joint.empty() || isOpen(id)) return;
+  if (region->joint.empty()) return;
   const int joint = requireId(model(), mjOBJ_JOINT, region->joint);
   const int address = model()->jnt_qposadr[joint];
+  const double target = open ? region->open : model()->qpos0[address];
+  if (std::abs(data_->qpos[address] - target) < 0.05 * std::abs(region->open)) return;
   const bool slides = model()->jnt_type[joint] == mjJNT_SLIDE;
   const std::vector<int> carried = slides ? objectsIn(*region) : std::vector<int>{};
   const double* axis = data_->xaxis + 3 * joint;  // world frame
   const double world_axis[3] = {axis[0], axis[1], axis[2]};
   const int steps = static_cast<int>(kOpenSeconds / model()->opt.timestep);
-  const double start = data_->qpos[address], delta = (region->open - start) / steps;
+  const double start = data_->qpos[address], delta = (target - start) / steps;
   for (int i = 0; i < steps; ++i) {
     data_->qpos[address] += delta;
     data_->qvel[model()->jnt_dofadr[joint]] = 0;
@@ -142,7 +148,10 @@ void SimWorld::openRegion(const std::string& id) {
     }
     mj_step(model(), data());
   }
-  scene_.model->qpos_spring[address] = region->open;  // the articulation's spring now holds it open
+  // At rest where it was driven: a door that arrives moving bounces off its frame.
+  data_->qpos[address] = target;
+  data_->qvel[model()->jnt_dofadr[joint]] = 0;
+  scene_.model->qpos_spring[address] = target;  // the articulation's spring now holds it there
   step(kSettleSeconds);
 }
 

@@ -36,9 +36,11 @@ class SimWorld {
 
   void step(double seconds);
   bool isOpen(const std::string& region) const;
-  // Drives the region's articulation open. A drawer carries what stands in
-  // it; afterwards the scene settles. Throws SimError for an unknown region.
+  // Drives the region's articulation open, or closed as the scene began. A
+  // drawer carries what stands in it; afterwards the scene settles. Throws
+  // SimError for an unknown region.
   void openRegion(const std::string& region);
+  void closeRegion(const std::string& region);
   std::vector<CameraImages> renderViews();
   // A camera's REP-103 optical frame in the world (z forward, x right, y down).
   Pose opticalFrame(const std::string& camera) const;
@@ -58,6 +60,7 @@ class SimWorld {
   const std::string& held() const { return held_; }
 
  private:
+  void driveRegion(const std::string& region, bool open);
   std::vector<int> objectsIn(const RegionSpec& region);
   // Puts the robot's joints named in the file at their positions, and holds them there.
   void goHome(const std::string& path);
