@@ -7,8 +7,10 @@
 // Terminal outcomes: SUCCESS, GROUNDING_FAILURE (no complete grounding once
 // every region is inspected, with the reason), PLANNING_FAILURE (a grounding
 // but no plan), EXECUTION_FAILURE (the failing step and why), ERROR (which
-// node, why). Every transition is published on ~state with its evidence;
-// every call has a timeout, so a dead or hung node ends the trial as ERROR.
+// node, why). Before PLAN, the regions opened only to look into, holding no
+// object of phi*, are closed again. Every transition is published on ~state
+// with its evidence; every call has a timeout, so a dead or hung node ends
+// the trial as ERROR.
 // The plan goes out latched on ~plan; ~markers shows the state and the plan,
 // with the step being executed, over the scene in rviz.
 // The trial record is written to ~output_dir/trial.json, published latched
@@ -20,6 +22,7 @@
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 
+#include <grab_tamp/CloseRegion.h>
 #include <grab_tamp/ExecutePlanAction.h>
 #include <grab_tamp/GetGraph.h>
 #include <grab_tamp/GoalStatus.h>
@@ -211,6 +214,7 @@ class Coordinator {
   }
 
   State plan() {
+    closeRegionsNotNeeded();
     PlanTask::Request request;
     request.domain = settings_.domain;
     request.spec = spec_;
@@ -228,6 +232,32 @@ class Coordinator {
     plan_ = response.plan;
     plan_pub_.publish(plan_);
     return State::Execute;
+  }
+
+  // An open door or drawer takes the arm's workspace; one that holds no
+  // object of phi* is closed again, and the graph knows it.
+  void closeRegionsNotNeeded() {
+    UpdateGraph::Request update;
+    for (const auto& region : inspected_) {
+      if (holdsGroundedObject(region)) continue;
+      CloseRegion::Request request;
+      request.region = region;
+      const auto closed = call<CloseRegion>("/sim_bridge/close_region", request);
+      if (!closed.success) throw NodeError("sim_bridge: cannot close " + region + ": " + closed.message);
+      update.closed_regions.push_back(region);
+    }
+    record_["regions_closed"] = update.closed_regions;
+    if (update.closed_regions.empty()) return;
+    const auto updated = call<UpdateGraph>("/observed_graph/update", update);
+    if (!updated.success) throw NodeError("observed_graph: " + updated.message);
+    graph_ = updated.graph;
+  }
+
+  bool holdsGroundedObject(const std::string& region) const {
+    for (const auto& assignment : grounding_.grounding)
+      for (const auto& object : graph_.objects)
+        if (object.id == assignment.object_id && object.region == region) return true;
+    return false;
   }
 
   State execute() {

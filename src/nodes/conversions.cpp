@@ -142,7 +142,7 @@ core::ObservedGraph fromMsg(const grab_tamp::ObservedGraph& msg) {
   for (const auto& object : msg.objects) objects.push_back(evidenceToJson(object));
   for (const auto& region : msg.regions) {
     regions.push_back({{"id", region.id}, {"kind", region.kind}, {"inspected", static_cast<bool>(region.inspected)},
-                       {"contains", region.contains}});
+                       {"contains", region.contains}, {"open", static_cast<bool>(region.open)}});
   }
   for (const auto& relation : msg.relations) {
     relations.push_back({{"predicate", relation.predicate}, {"subject", relation.subject}, {"object", relation.object}});
@@ -216,6 +216,7 @@ grab_tamp::ObservedGraph toMsg(const core::ObservedGraph& graph) {
     r.id = region.id;
     r.kind = region.kind;
     r.inspected = region.inspected;
+    r.open = region.open;
     r.contains = region.contains;
     r.pose.orientation.w = 1.0;
     msg.regions.push_back(r);

@@ -49,7 +49,7 @@ class ObservedGraphNode {
   // Every region of the domain, open surfaces already inspected.
   void reset() {
     graph_.clear();
-    for (const auto& region : domain_.regions) graph_.addRegion({region.id, region.kind, region.joint.empty(), {}});
+    for (const auto& region : domain_.regions) graph_.addRegion({region.id, region.kind, region.joint.empty(), {}, region.joint.empty()});
   }
 
   std::vector<core::RegionVolume> regionVolumes() {
@@ -68,7 +68,10 @@ class ObservedGraphNode {
       if (!request.inspected_region.empty() && !graph_.findRegion(request.inspected_region))
         throw core::InputError({"inspected_region: unknown region '" + request.inspected_region + "'"});
       const auto volumes = regionVolumes();
+      for (const auto& region : request.closed_regions)
+        if (!graph_.findRegion(region)) throw core::InputError({"closed_regions: unknown region '" + region + "'"});
       perception::updateGraph(graph_, nodes::fromMsg(request.objects), volumes, request.inspected_region, association_);
+      for (const auto& region : request.closed_regions) graph_.markClosed(region);
       response.graph = nodes::toMsg(graph_);
       response.success = true;
       publish(volumes);

@@ -182,6 +182,7 @@ TEST(UpdateGraph, KeepsIdsAcrossStepsAssignsRegionsAndMarksTheInspectedOne) {
   EXPECT_EQ(graph.objects().size(), 3u);
   EXPECT_EQ(graph.findObject("spoon_1")->region, "D1");
   EXPECT_TRUE(graph.findRegion("D1")->inspected);
+  EXPECT_TRUE(graph.findRegion("D1")->open);
   EXPECT_EQ(graph.findRegion("D1")->contains, std::vector<std::string>{"spoon_1"});
   EXPECT_EQ(graph.step(), 2);
 }

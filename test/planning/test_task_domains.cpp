@@ -94,6 +94,13 @@ TEST_F(Kitchen, ObservedStateAndVerifiedRelationsBecomeFacts) {
   EXPECT_EQ(problem.text.find("(open d2)"), std::string::npos);  // not inspected: closed
 }
 
+TEST_F(Kitchen, ARegionClosedAgainAfterItsInspectionIsNotOpen) {
+  task.graph.markClosed("D1");
+  const SymbolicProblem problem = task.build(phi);
+  EXPECT_EQ(problem.text.find("(open d1)"), std::string::npos);
+  EXPECT_NE(problem.text.find("(at stirrer_1 d1)"), std::string::npos);  // what it holds is still known
+}
+
 TEST_F(Kitchen, PlansNameRegionsByTheirOriginalIds) {
   const SymbolicProblem problem = task.build(phi);
   const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));

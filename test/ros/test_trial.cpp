@@ -68,6 +68,13 @@ TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
   EXPECT_GE(trial.record["phi_star"].size(), 9u);
   const auto inspected = trial.record["regions_inspected"].get<std::vector<std::string>>();
   EXPECT_NE(std::find(inspected.begin(), inspected.end(), "D1"), inspected.end()) << "the utensils are in D1";
+  // Regions opened only to look into are closed again before planning; D1, holding the utensils, is not.
+  const auto closed = trial.record["regions_closed"].get<std::vector<std::string>>();
+  EXPECT_FALSE(closed.empty()) << "k01 has empty cabinets, inspected before D1";
+  for (const auto& region : trial.record["observed_graph"]["regions"]) {
+    const bool was_closed = std::find(closed.begin(), closed.end(), region["id"]) != closed.end();
+    EXPECT_EQ(region["open"].get<bool>(), !was_closed && region["inspected"].get<bool>()) << region.dump();
+  }
   EXPECT_TRUE(trial.record.contains("goals_in_simulator"));
   for (const char* stage : {"PROPOSE_SPEC", "OBSERVE", "VERIFY_AND_GROUND", "PLAN", "EXECUTE"}) {
     EXPECT_TRUE(trial.states.count(stage)) << "no transition " << stage;

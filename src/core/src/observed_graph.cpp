@@ -55,12 +55,18 @@ void ObservedGraph::addRegion(Region region) {
   Region& slot = regionFor(region.id);
   slot.kind = region.kind;
   slot.inspected = slot.inspected || region.inspected;
+  slot.open = slot.open || region.open;
   for (auto& id : region.contains) {
     if (std::find(slot.contains.begin(), slot.contains.end(), id) == slot.contains.end()) slot.contains.push_back(id);
   }
 }
 
-void ObservedGraph::markInspected(const std::string& region_id) { regionFor(region_id).inspected = true; }
+void ObservedGraph::markInspected(const std::string& region_id) {
+  Region& region = regionFor(region_id);
+  region.inspected = region.open = true;
+}
+
+void ObservedGraph::markClosed(const std::string& region_id) { regionFor(region_id).open = false; }
 
 void ObservedGraph::addRelation(ObservedRelation relation) { relations_.push_back(std::move(relation)); }
 
@@ -173,7 +179,7 @@ Json graphToJson(const ObservedGraph& graph) {
   for (const auto& object : graph.objects()) objects.push_back(evidenceToJson(object));
   for (const auto& region : graph.regions()) {
     regions.push_back({{"id", region.id}, {"kind", region.kind}, {"inspected", region.inspected},
-                       {"contains", region.contains}});
+                       {"contains", region.contains}, {"open", region.open}});
   }
   for (const auto& relation : graph.relations()) {
     relations.push_back({{"predicate", relation.predicate}, {"subject", relation.subject}, {"object", relation.object}});
@@ -192,9 +198,10 @@ ObservedGraph graphFromJson(const Json& document, const std::string& source) {
   for (size_t i = 0; i < regions.size(); ++i) {
     FieldReader reader(regions[i], indexPath("regions", i), diagnostics);
     if (!reader.isObject()) continue;
-    reader.rejectUnknownKeys({"id", "kind", "inspected", "contains"});
-    graph.addRegion(Region{reader.requiredString("id"), reader.optionalString("kind", ""),
-                           reader.optionalBool("inspected", false), {}});
+    reader.rejectUnknownKeys({"id", "kind", "inspected", "contains", "open"});
+    const bool inspected = reader.optionalBool("inspected", false);
+    graph.addRegion(Region{reader.requiredString("id"), reader.optionalString("kind", ""), inspected, {},
+                           reader.optionalBool("open", inspected)});
   }
 
   std::vector<ObjectEvidence> objects;

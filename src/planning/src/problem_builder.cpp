@@ -161,7 +161,7 @@ void addRegions(const core::ObservedGraph& graph, const DomainBinding& binding, 
     const bool openable = std::count(binding.openable_kinds.begin(), binding.openable_kinds.end(), region.kind) > 0;
     if (binding.openable_kinds.empty()) continue;
     if (openable) writer.fact(atom(binding.openable_predicate, {name}));
-    if (region.inspected || !openable) writer.fact(atom(binding.open_predicate, {name}));
+    if (region.open || !openable) writer.fact(atom(binding.open_predicate, {name}));
   }
 }
 

@@ -16,6 +16,7 @@ struct Region {
   std::string kind;        // drawer, cabinet, bin, surface, ...
   bool inspected = false;  // opened and observed (always true for open surfaces)
   std::vector<std::string> contains;
+  bool open = false;       // its door or drawer stands open (an open surface always is)
 };
 
 struct ObservedRelation {
@@ -39,7 +40,8 @@ class ObservedGraph {
   // object in its region. Increments the step counter.
   void update(const std::vector<ObjectEvidence>& observations);
   void addRegion(Region region);
-  void markInspected(const std::string& region_id);
+  void markInspected(const std::string& region_id);  // and open: inspecting opens it
+  void markClosed(const std::string& region_id);
   void addRelation(ObservedRelation relation);
   void clear();
   void setStep(int step) { step_ = step; }
