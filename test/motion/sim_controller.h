@@ -36,12 +36,9 @@ class SimController : public motion::Controller {
     markHeld();
     return world_.held();
   }
-  bool articulate(const std::string& region, bool open, std::string& reason) override {
-    if (!open) {
-      reason = "the simulator cannot close " + region;
-      return false;
-    }
-    world_.openRegion(region);
+  bool articulate(const std::string& region, bool open, std::string&) override {
+    if (open) world_.openRegion(region);
+    else world_.closeRegion(region);
     return true;
   }
   std::vector<double> worldState() override { return {world_.data()->qpos, world_.data()->qpos + world_.model()->nq}; }
@@ -104,7 +101,7 @@ inline PerceivedScene perceiveScene(sim::SimWorld& world, const std::vector<std:
   for (const auto& spec : world.domain().regions) {
     volumes.push_back(spec.volumeAt(world.data()->site_xpos + 3 * sim::requireId(world.model(), mjOBJ_SITE, spec.site)));
     const bool seen = spec.joint.empty() || std::find(inspected.begin(), inspected.end(), spec.id) != inspected.end();
-    scene.graph.addRegion({spec.id, spec.kind, seen, {}});
+    scene.graph.addRegion({spec.id, spec.kind, seen, {}, seen});
   }
   perception::updateGraph(scene.graph, pipeline.observe(sensorFrames(world, 0.001, noise), labels), volumes, "",
                           settings.association);
