@@ -3,7 +3,8 @@
 # object, target and region. SI units.
 motion:
   pour_tilt: 1.5          # radians from upright while pouring
-  pour_clearance: 0.03    # the source's lowest rim point stays this far above the target's rim
+  pour_ready_tilt: 1.2    # over the target before and after, short of pouring
+  pour_clearance: 0.03    # the source's lowest point stays this far above the target's rim
   stir_strokes: 2         # strokes to the inner floor
   stir_above_floor: 0.004 # a stroke stops this close to the floor perception measured
   hover: 0.05             # a free end waits this far above a rim before it goes in

@@ -4,8 +4,11 @@
 // by its motion primitive on the simulator, stepped as fast as it goes.
 // Prints each step's outcome and times, the real-time factor (simulated
 // over wall seconds of execution) and the goals the evaluator finds true.
+// --seed N seeds the motions (OMPL and the standing-pose sampler); the
+// scene and its perception stay the same.
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "grab_tamp/core/grounding_pipeline.h"
 #include "grab_tamp/planning/planner.h"
@@ -40,8 +43,14 @@ std::vector<planning::PlanStep> planFor(const core::ObservedGraph& graph) {
 
 }  // namespace
 
-int main() {
-  ompl::RNG::setSeed(2026);
+int main(int argc, char** argv) {
+  unsigned seed = 2026;
+  if (argc == 3 && std::string(argv[1]) == "--seed") seed = static_cast<unsigned>(std::stoul(argv[2]));
+  else if (argc != 1) {
+    std::fprintf(stderr, "usage: bench_kitchen_plan [--seed N]\n");
+    return 2;
+  }
+  ompl::RNG::setSeed(seed);
   sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
   sim::ProcessModel process(world, sim::ProcessSettings::load(GRAB_TAMP_SCENES_DIR "/process.yaml"));
   world.openRegion("D1");
@@ -50,7 +59,7 @@ int main() {
   if (plan.empty()) return 1;
   test::SimController controller(world, &process);
   const auto primitives = motion::PrimitiveSettings::load(GRAB_TAMP_CONFIG_DIR "/primitives.yaml");
-  motion::Manipulator manipulator(world.model(), motion::MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  motion::Manipulator manipulator(world.model(), motion::MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, seed);
   motion::ActionExecutor executor(manipulator, scene.belief, primitives, "kitchen");
   manipulator.onPhase([&](const std::string& phase) { std::fprintf(stderr, "  %.1f s: %s\n", world.data()->time, phase.c_str()); });
 

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "grab_tamp/motion/grasp.h"
 #include "grab_tamp/motion/motion_error.h"
 #include "grab_tamp/motion/motion_planner.h"
 #include "grab_tamp/motion/trajectory.h"
@@ -169,6 +170,24 @@ TEST_F(KitchenMotion, TheBasePlansInSe2AroundTheCounter) {
   EXPECT_NEAR(path.waypoints.back().x, 0.45, 1e-6);
   EXPECT_NEAR(path.waypoints.back().yaw, 1.57, 1e-6);
   EXPECT_EQ(planner.planBase({1.2, 0.0, 0.0}, BaseBounds{}).status, PlanStatus::GoalInCollision);  // inside the counter
+}
+
+// A pot too wide to span is held by its rim, each candidate a different hand.
+TEST(Grasps, AWideVesselIsHeldByItsRimWithDistinctDownwardHands) {
+  core::ObjectEvidence pot;
+  pot.position = {1.2, -0.6, 1.0};
+  pot.extents.length = pot.extents.width = core::Quantity{0.22, 0.001};
+  pot.extents.height = core::Quantity{0.16, 0.001};
+  pot.cavity.opening = core::Quantity{0.212, 0.001};
+  const std::vector<Grasp> grasps = graspsFor(pot, Eigen::Vector2d(0.5, -0.6), GraspSettings{});
+  ASSERT_FALSE(grasps.empty());
+  for (size_t i = 0; i < grasps.size(); ++i) {
+    const Eigen::Vector3d at = grasps[i].hand.translation();
+    EXPECT_NEAR(std::hypot(at.x() - 1.2, at.y() + 0.6), 0.108, 0.002) << "candidate " << i << " is not on the rim";
+    EXPECT_LT(grasps[i].hand.linear().col(0).z(), 0.0) << "candidate " << i << " does not come down";
+    for (size_t j = 0; j < i; ++j)
+      EXPECT_FALSE(grasps[i].hand.isApprox(grasps[j].hand, 1e-6)) << "candidates " << j << " and " << i << " are one hand";
+  }
 }
 
 TEST(TimeParameterization, StaysWithinTheLimitsAndStopsAtEveryWaypoint) {

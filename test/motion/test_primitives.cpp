@@ -85,7 +85,7 @@ TEST_F(KitchenPrimitives, AServedBowlWithItsSpoonMeetsTheGoalAtItsPlace) {
 }
 
 TEST(Primitives, BadBindingsAreNamedByPath) {
-  const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_clearance": 0.03, "stir_strokes": 2,
+  const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_ready_tilt": 1.6, "pour_clearance": 0.03, "stir_strokes": 2,
       "stir_above_floor": 0.004, "hover": 0.05, "fasten_turn": 1.5},
       "domains": {"kitchen": {"pour": {"primitive": "pour", "object": 0},
                               "serve": {"primitive": "teleport", "object": 0}}}})");
@@ -96,6 +96,7 @@ TEST(Primitives, BadBindingsAreNamedByPath) {
     const std::string message = error.what();
     EXPECT_NE(message.find("domains.kitchen.pour: primitive pour needs a target position"), std::string::npos) << message;
     EXPECT_NE(message.find("domains.kitchen.serve.primitive: unknown primitive 'teleport'"), std::string::npos) << message;
+    EXPECT_NE(message.find("motion.pour_ready_tilt"), std::string::npos) << "beyond pour_tilt: " << message;
   }
 }
 

@@ -74,9 +74,11 @@ void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
     // wall; leaning inwards tilts them, tolerable only a little.
     const Eigen::Vector3d along_rim(-radial.y(), radial.x(), 0.0);
     for (double pitch : kPitches)
-      for (const Eigen::Vector3d& lean : {along_rim, Eigen::Vector3d(-along_rim), Eigen::Vector3d(-radial)})
+      for (const Eigen::Vector3d& lean : {along_rim, Eigen::Vector3d(-along_rim), Eigen::Vector3d(-radial)}) {
+        if (pitch == 0.0 && lean != along_rim) continue;  // straight down, every lean is the same hand
         if (lean.dot(radial) > -0.5 || pitch <= kMaxInwardPitch)
           grasps.push_back(withPregrasp(downwardHand(at, lean, radial, pitch), wall, s.approach));
+      }
   }
 }
 

@@ -1,6 +1,7 @@
 #include "grab_tamp/motion/manipulator.h"
 
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 
 namespace grab_tamp::motion {
@@ -9,10 +10,12 @@ namespace {
 constexpr double kStraightStep = 0.01;  // metres between IK steps of a straight hand motion
 constexpr double kMaxStraightJump = 0.2;  // radians any joint may turn between two of them
 constexpr double kLift = 0.12;          // how high a picked object is lifted
+const double kReleaseClearances[] = {0.005, 0.015, 0.03};  // metres above its support an object is let go
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
 constexpr double kPastLimit = 0.05;     // radians past a joint limit that count as at it
-constexpr int kStandingSamples = 120;
+constexpr int kStandingSamples = 120;  // collision-free stands whose reach is checked,
+constexpr int kStandingDraws = 1500;   // of at most this many drawn: most land in the fixtures
 constexpr int kStandAttempts = 3;      // stands chosen again after the base stopped off its goal
 constexpr int kGoalAttempts = 3;       // arm configurations tried for one hand pose when planning times out
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
@@ -120,14 +123,15 @@ std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isome
   std::normal_distribution<double> turn(0.0, kStandTurn);
   std::optional<BasePose> found;
   const Eigen::VectorXd driving = drivingPosture(arm);
-  // Half the samples behind the hand's heading, half from all round (a
+  // Half the draws behind the hand's heading, half from all round (a
   // heading along the counter leaves no room behind it), facing the point.
-  for (int sample = 0; sample < kStandingSamples && !found; ++sample) {
-    const double a = sample % 2 ? anywhere(rng_) : heading + turn(rng_), d = distance(rng_), side = lateral(rng_);
+  for (int draw = 0, tried = 0; draw < kStandingDraws && tried < kStandingSamples && !found; ++draw) {
+    const double a = draw % 2 ? anywhere(rng_) : heading + turn(rng_), d = distance(rng_), side = lateral(rng_);
     const BasePose base{point.x() - d * std::cos(a) - side * std::sin(a), point.y() - d * std::sin(a) + side * std::cos(a),
                         std::remainder(a + turn(rng_), 2 * M_PI)};
     kinematics_->setBase(base);
     if (collisions_->armInCollision(driving)) continue;
+    ++tried;
     if (reachableFromHere(poses, checks)) found = base;
   }
   kinematics_->setBase(kept);
@@ -191,6 +195,11 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
       sync();
       path = planner_->planBase(goal, BaseBounds{});
     }
+  }
+  if (path.status == PlanStatus::GoalInCollision) {
+    // The tuck ends a little off its posture, which may touch at the goal
+    // what the posture did not: the nearest free pose next to it will do.
+    if (const auto free = freeBaseNear(goal)) path = planner_->planBase(*free, BaseBounds{});
   }
   if (path.status != PlanStatus::Solved)
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,
@@ -431,17 +440,23 @@ Eigen::Isometry3d Manipulator::heldPoseAtGrasp() const {
 
 Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   if (held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds nothing to place");
-  Eigen::Isometry3d release_pose = grasp_hand_;
-  release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + 0.005);
-  Eigen::Isometry3d above = release_pose;
-  above.translation().z() += kLift;
   phase("transport");
   // The hand keeps the grasp's orientation, so the robot stands behind its
   // approach. At the release the fingers may touch the support, as they did at the grasp.
   const double height = held_evidence_.extents.height->value, length = held_evidence_.extents.length->value;
   const GraspZone zone{bottom + Eigen::Vector3d(0, 0, height / 2),
                        Eigen::Vector3d(length / 2 + kNear, length / 2 + kNear, height / 2 + kNear), 1};
-  const auto stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
+  Eigen::Isometry3d release_pose = grasp_hand_, above;
+  std::optional<BasePose> stand;
+  // An object may sit lower in the hand than it was seen (a grasp settles,
+  // a pour pulls): where the planned height touches the support, it is
+  // released a little higher.
+  for (size_t k = 0; k < std::size(kReleaseClearances) && !stand; ++k) {
+    release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + kReleaseClearances[k]);
+    above = release_pose;
+    above.translation().z() += kLift;
+    stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
+  }
   if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
   if (Outcome driven = driveBase(*stand); !driven) return driven;
   if (Outcome reached = moveArmBeforeStraight(above, release_pose); !reached) return reached;

@@ -186,10 +186,18 @@ class Pour : public Primitive {
     Manipulator& m = context.manipulator;
     if (Outcome held = holding(*args.object, m); !held) return held;
     const core::ObjectEvidence& source = m.heldEvidence();
-    const double tilt = context.settings.pour_tilt, height = heightOf(source);
-    const Eigen::Vector3d spout = rimOf(*args.target) +
-                                  Eigen::Vector3d(0, 0, radiusOf(source) * std::sin(tilt) + context.settings.pour_clearance);
+    const double height = heightOf(source);
+    const Eigen::Vector3d rim = rimOf(*args.target);
     const Eigen::Matrix3d upright = m.heldPoseAtGrasp().linear();
+    // The source tilted by `tilt` towards `towards`, its opening over the
+    // target's and its lowest point (of the rim, or of the bottom's edge
+    // while that is lower) pour_clearance above the target's rim.
+    auto tiltedPose = [&](double tilt, const Eigen::Vector3d& towards) {
+      const double drop = radiusOf(source) * std::sin(tilt) + height * std::max(0.0, std::cos(tilt));
+      const Eigen::Vector3d opening = rim + Eigen::Vector3d(0, 0, drop + context.settings.pour_clearance);
+      const Eigen::Matrix3d tilted = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitZ().cross(towards)).toRotationMatrix() * upright;
+      return poseAt(tilted, opening - tilted * Eigen::Vector3d(0, 0, height / 2));
+    };
     // Tilting about the hand's approach is a turn of the wrist: try the two
     // directions that makes first, then headings all round.
     Eigen::Vector3d approach = (m.heldPoseAtGrasp() * m.handInObject()).linear().col(0);
@@ -199,13 +207,11 @@ class Pour : public Primitive {
     for (int k = 1; k < kDirections; k += 2) headings.push_back(headings.front() + M_PI * k / (kDirections / 2));
     Outcome outcome = failed(Failure::IkFailure, "no heading tilts " + source.id + " over " + args.target->id);
     for (size_t k = 0; k < headings.size() && outcome.failure == Failure::IkFailure; ++k) {
-      const double heading = headings[k];
-      const Eigen::Vector3d towards(std::cos(heading), std::sin(heading), 0.0);
-      const Eigen::Matrix3d tilted = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitZ().cross(towards)).toRotationMatrix() * upright;
-      const Eigen::Vector3d centre = spout - tilted * Eigen::Vector3d(0, 0, height / 2);
-      // Straight in joint space from the lifted source: the tilt grows on the way and passes the
-      // pouring angle only over the target.
-      outcome = m.carry({poseAt(tilted, centre)});
+      const Eigen::Vector3d towards(std::cos(headings[k]), std::sin(headings[k]), 0.0);
+      // Held short of pouring over the target, tilted there, and back before
+      // it leaves: the stream starts and stops over the target alone.
+      const Eigen::Isometry3d ready = tiltedPose(context.settings.pour_ready_tilt, towards);
+      outcome = m.carry({ready, tiltedPose(context.settings.pour_tilt, towards), ready});
     }
     if (!outcome) return outcome;
     return m.placeBack();
@@ -341,9 +347,10 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
   diagnostics.throwIfAny();
   root.rejectUnknownKeys({"motion", "domains"});
   PrimitiveSettings s;
-  core::readSection(root, "motion", {"pour_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover", "fasten_turn"},
+  core::readSection(root, "motion", {"pour_tilt", "pour_ready_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover", "fasten_turn"},
                     [&](const FieldReader& r) {
                       s.pour_tilt = numberInRange(r, "pour_tilt", 0.5, 3.0);
+                      s.pour_ready_tilt = numberInRange(r, "pour_ready_tilt", 0, s.pour_tilt);
                       s.pour_clearance = numberInRange(r, "pour_clearance", 0, 0.2);
                       s.stir_strokes = static_cast<int>(numberInRange(r, "stir_strokes", 1, 20));
                       s.stir_above_floor = numberInRange(r, "stir_above_floor", 0, 0.05);

@@ -45,7 +45,8 @@ struct ActionBinding {
 
 struct PrimitiveSettings {
   double pour_tilt = 1.5;         // radians the source is tilted from upright
-  double pour_clearance = 0.03;   // its rim's lowest point this far above the target's rim
+  double pour_ready_tilt = 1.2;   // and held at over the target before and after, short of pouring
+  double pour_clearance = 0.03;   // its lowest point this far above the target's rim
   int stir_strokes = 2;
   double stir_above_floor = 0.004;  // the stirrer's end comes this close to the inner floor
   double hover = 0.05;            // a free end waits this far above a rim before it goes in
