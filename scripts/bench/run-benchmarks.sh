@@ -11,5 +11,8 @@ done
 "$repo/.ws/devel/lib/grab_tamp/bench_perception" 2>/dev/null
 # Arm planning over 100 random reachable targets in the Kitchen.
 "$repo/.ws/devel/lib/grab_tamp/bench_motion"
-# A whole Kitchen plan executed in MuJoCo: each step, the real-time factor, the goals that hold.
-"$repo/.ws/devel/lib/grab_tamp/bench_kitchen_plan" 2>/dev/null || true
+# A whole Kitchen plan executed in MuJoCo, over three motion seeds: each step,
+# the real-time factor, the goals that hold.
+for seed in 1 2 3; do
+  "$repo/.ws/devel/lib/grab_tamp/bench_kitchen_plan" --seed "$seed" 2>/dev/null || true
+done

@@ -28,7 +28,8 @@ struct Trial {
 
 // Waits for the trial's outcome; the states seen on ~state on the way, each
 // also handed to `on_state`.
-Trial awaitTrial(const std::string& output_dir, std::function<void(const grab_tamp::TrialState&)> on_state = {}) {
+Trial awaitTrial(const std::string& output_dir, std::function<void(const grab_tamp::TrialState&)> on_state = {},
+                 double wait_seconds = 500.0) {
   ros::NodeHandle nh;
   Trial trial;
   const auto subscriber = nh.subscribe<grab_tamp::TrialState>(
@@ -36,7 +37,7 @@ Trial awaitTrial(const std::string& output_dir, std::function<void(const grab_ta
         trial.states.insert(state->state);
         if (on_state) on_state(*state);
       });
-  const auto result = ros::topic::waitForMessage<grab_tamp::TrialResult>("/coordinator/result", ros::Duration(500.0));
+  const auto result = ros::topic::waitForMessage<grab_tamp::TrialResult>("/coordinator/result", ros::Duration(wait_seconds));
   EXPECT_TRUE(result) << "the trial ended without a result";
   if (!result) return trial;
   trial.result = *result;
@@ -60,7 +61,8 @@ TEST(Trial, AKitchenWithOneCupIsAGroundingFailureNamingTheRole) {
 }
 
 TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
-  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_feasible");
+  // It executes steps for many sim minutes (four of 14 in k01 today): the wait, in sim time, is long.
+  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_feasible", {}, 3000.0);
   // Grounding and planning succeed; execution runs (and may fail at a step, with its reason).
   EXPECT_TRUE(trial.result.outcome == "SUCCESS" || trial.result.outcome == "EXECUTION_FAILURE")
       << trial.result.outcome << ": " << trial.result.reason;
