@@ -3,9 +3,9 @@
 // ~robot_markers (the robot's geometry on its links, latched), /joint_states and,
 // per scene camera, /camera/<view>/{rgb,depth,segmentation}/image_raw and
 // camera_info, with latched /camera/instance_labels for the segmentation
-// (the sim detector's input). Services ~reset,
-// ~inspect_region (open and render), ~close_region, ~world_state (qpos, for the motion executor's collision
-// world) and ~goal_status (evaluation only); actions ~arm and
+// (the sim detector's input). Services ~reset, ~inspect_region (open and
+// render), ~close_region, ~world_state (qpos, for the motion executor's
+// collision world) and ~goal_status (evaluation only); actions ~arm and
 // ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
 // ~publish_rate (images, Hz of sim time), ~real_time_factor (0: as fast as

@@ -1,8 +1,8 @@
 #include "grab_tamp/motion/manipulator.h"
 
 #include <cmath>
-#include <iterator>
 #include <cstdio>
+#include <iterator>
 
 namespace grab_tamp::motion {
 namespace {

@@ -7,12 +7,21 @@
 
 namespace grab_tamp::sim {
 namespace {
-constexpr double kFingerSpeed = 0.1;  // m/s of each finger
-}  // namespace
-namespace {
 
+constexpr double kFingerSpeed = 0.1;  // m/s of each finger
 constexpr double kSettleSeconds = 0.5;
 constexpr double kOpenSeconds = 0.6;
+constexpr double kAtTarget = 0.05;  // an articulation this fraction of its opening from a position stands there
+
+const RegionSpec& requireRegion(const SceneDomain& domain, const std::string& id) {
+  const RegionSpec* region = domain.findRegion(id);
+  if (!region) throw SimError("there is no region '" + id + "' in " + domain.name);
+  return *region;
+}
+
+bool stands(const RegionSpec& region, double position, double at) {
+  return std::abs(position - at) < kAtTarget * std::abs(region.open);
+}
 
 SceneDomain domainWithImageSize(const std::string& scenes_dir, const std::string& name, int width, int height) {
   SceneDomain domain = SceneDomain::load(scenes_dir, name);
@@ -102,9 +111,8 @@ double SimWorld::jointPosition(const std::string& joint) const {
 }
 
 bool SimWorld::isOpen(const std::string& id) const {
-  const RegionSpec* region = domain_.findRegion(id);
-  if (!region) throw SimError("there is no region '" + id + "' in " + domain_.name);
-  return region->joint.empty() || std::abs(jointPosition(region->joint) - region->open) < 0.05 * std::abs(region->open);
+  const RegionSpec& region = requireRegion(domain_, id);
+  return region.joint.empty() || stands(region, jointPosition(region.joint), region.open);
 }
 
 // The free objects whose centre is above the region's floor, within its area.
@@ -126,15 +134,14 @@ void SimWorld::openRegion(const std::string& id) { driveRegion(id, true); }
 void SimWorld::closeRegion(const std::string& id) { driveRegion(id, false); }
 
 void SimWorld::driveRegion(const std::string& id, bool open) {
-  const RegionSpec* region = domain_.findRegion(id);
-  if (!region) throw SimError("there is no region '" + id + "' in " + domain_.name);
-  if (region->joint.empty()) return;
-  const int joint = requireId(model(), mjOBJ_JOINT, region->joint);
+  const RegionSpec& region = requireRegion(domain_, id);
+  if (region.joint.empty()) return;
+  const int joint = requireId(model(), mjOBJ_JOINT, region.joint);
   const int address = model()->jnt_qposadr[joint];
-  const double target = open ? region->open : model()->qpos0[address];
-  if (std::abs(data_->qpos[address] - target) < 0.05 * std::abs(region->open)) return;
+  const double target = open ? region.open : model()->qpos0[address];
+  if (stands(region, data_->qpos[address], target)) return;
   const bool slides = model()->jnt_type[joint] == mjJNT_SLIDE;
-  const std::vector<int> carried = slides ? objectsIn(*region) : std::vector<int>{};
+  const std::vector<int> carried = slides ? objectsIn(region) : std::vector<int>{};
   const double* axis = data_->xaxis + 3 * joint;  // world frame
   const double world_axis[3] = {axis[0], axis[1], axis[2]};
   const int steps = static_cast<int>(kOpenSeconds / model()->opt.timestep);
