@@ -255,7 +255,11 @@ Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings) {
 
 std::optional<float> lowestObjectPoint(const Cloud& cloud, const GeometrySettings& settings) {
   if (cloud.empty()) return std::nullopt;
-  const Voxels voxels = voxelized(cloud, settings);
+  // Background lies a depth edge away, far beyond the clustering tolerance:
+  // voxels of half of it tell it apart at a fraction of the points.
+  GeometrySettings coarse = settings;
+  coarse.voxel_leaf = std::max(settings.voxel_leaf, settings.cluster_tolerance / 2);
+  const Voxels voxels = voxelized(cloud, coarse);
   const Cloud::Ptr object = largestCluster(voxels.cloud, voxels.cluster_tolerance);
   float lowest = INFINITY;
   for (const auto& p : *object) lowest = std::min(lowest, p.z);

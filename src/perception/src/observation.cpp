@@ -70,9 +70,14 @@ std::optional<double> median(std::vector<double> values) {
 std::optional<double> surfaceBelow(const SensorFrame& frame, const Detection& detection, const Cloud& cloud,
                                    const GeometrySettings& g) {
   const auto surface = surroundingSurfaceHeight(frame, detection.box, detection.mask, g.max_range);
-  if (!surface) return std::nullopt;
-  const auto lowest = lowestObjectPoint(cloud, g);
-  if (!lowest || *lowest < *surface - g.surface_clearance || *lowest > *surface + kMaxHiddenFoot) return std::nullopt;
+  if (!surface || cloud.empty()) return std::nullopt;
+  float lowest = INFINITY;
+  for (const auto& p : cloud) lowest = std::min(lowest, p.z);
+  // Points below the surface are the object's own only if they belong to its
+  // cluster, not to background the mask bled onto past a depth edge (the
+  // floor beyond a counter). Clustering costs: it runs only then.
+  if (lowest < *surface - g.surface_clearance) lowest = lowestObjectPoint(cloud, g).value_or(lowest);
+  if (lowest < *surface - g.surface_clearance || lowest > *surface + kMaxHiddenFoot) return std::nullopt;
   return surface;
 }
 

@@ -26,9 +26,10 @@ Cloud::Ptr maskedCloud(const SensorFrame& frame, const cv::Rect& box, const cv::
 // Voxel-filtered (coarser until at most max_points), outliers removed, and
 // only the largest Euclidean cluster kept.
 Cloud::Ptr filteredCloud(const Cloud& cloud, const GeometrySettings& settings);
-// The lowest point of the largest Euclidean cluster of a masked cloud: the
-// object's foot, not the background its mask bled onto past a depth edge
-// (the floor seen beyond a counter). nullopt for an empty cloud.
+// The lowest point of the largest Euclidean cluster of a masked cloud (a
+// voxel centroid, within half the clustering tolerance): the object's foot,
+// not the background its mask bled onto past a depth edge (the floor seen
+// beyond a counter). nullopt for an empty cloud.
 std::optional<float> lowestObjectPoint(const Cloud& cloud, const GeometrySettings& settings);
 // Clusters of at least `min_points` whose points lie within `tolerance` of a neighbour.
 std::vector<pcl::PointIndices> euclideanClusters(const Cloud::Ptr& cloud, double tolerance, int min_points);
