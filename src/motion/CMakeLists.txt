@@ -6,6 +6,7 @@ find_package(Eigen3 REQUIRED)
 
 add_library(grab_tamp_motion
   src/collision_world.cpp
+  src/arm_chain.cpp
   src/grasp.cpp
   src/kinematic_model.cpp
   src/manipulator.cpp

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "grab_tamp/motion/arm_chain.h"
 #include "grab_tamp/motion/grasp.h"
 #include "grab_tamp/motion/motion_error.h"
 #include "grab_tamp/motion/motion_planner.h"
@@ -66,6 +67,49 @@ TEST_F(KitchenMotion, ForwardKinematicsFollowsTheSimulator) {
   mj_kinematics(world.model(), data);
   const int site = mj_name2id(world.model(), mjOBJ_SITE, "grasp_site");
   EXPECT_NEAR((hand.translation() - Eigen::Map<const Eigen::Vector3d>(data->site_xpos + 3 * site)).norm(), 0.0, 1e-9);
+}
+
+// IK's chain against MuJoCo's kinematics and site Jacobian.
+TEST_F(KitchenMotion, TheArmChainAgreesWithMujocoOnTheHandAndItsJacobian) {
+  const mjModel* model = world.model();
+  std::vector<int> joints;
+  for (const auto& name : settings.robot.arm_joints) joints.push_back(mj_name2id(model, mjOBJ_JOINT, name.c_str()));
+  const int site = mj_name2id(model, mjOBJ_SITE, "grasp_site");
+  const ArmChain chain(model, joints, site);
+  mjData* data = kinematics.data();
+  std::mt19937 rng(11);
+  std::vector<mjtNum> jacp(3 * model->nv), jacr(3 * model->nv);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Vector3d base(std::uniform_real_distribution<double>(-1, 1)(rng), 0.3 * trial, 0.5 * trial);
+    kinematics.setBase({base.x(), base.y(), base.z()});
+    const Eigen::VectorXd q = kinematics.randomArm(rng);
+    const Eigen::Isometry3d mujoco_hand = kinematics.handPose(q);
+    mj_jacSite(model, data, jacp.data(), jacr.data(), site);
+    const int root = chain.rootBody();
+    ArmChain::Jacobian jacobian;
+    const Eigen::Isometry3d hand = chain.handPose(poseFromMujoco(data->xpos + 3 * root, data->xmat + 9 * root), q, &jacobian);
+    EXPECT_LT((hand.matrix() - mujoco_hand.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    for (size_t j = 0; j < joints.size(); ++j)
+      for (int r = 0; r < 3; ++r) {
+        const int column = model->jnt_dofadr[joints[j]];
+        EXPECT_NEAR(jacobian(r, j), jacp[r * model->nv + column], 1e-9) << "joint " << j;
+        EXPECT_NEAR(jacobian(3 + r, j), jacr[r * model->nv + column], 1e-9) << "joint " << j;
+      }
+    const Eigen::Vector3d shoulder = chain.firstAnchor(poseFromMujoco(data->xpos + 3 * root, data->xmat + 9 * root));
+    EXPECT_LE((hand.translation() - shoulder).norm(), chain.reach());
+  }
+}
+
+TEST(ArmChain, AJointOffTheWayToTheHandIsAClearError) {
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 1);
+  const mjModel* model = world.model();
+  const std::vector<int> joints{mj_name2id(model, mjOBJ_JOINT, "arm_1"), mj_name2id(model, mjOBJ_JOINT, "head_pan")};
+  try {
+    ArmChain chain(model, joints, mj_name2id(model, mjOBJ_SITE, "grasp_site"));
+    FAIL();
+  } catch (const MotionError& error) {
+    EXPECT_NE(std::string(error.what()).find("moves by a joint that is not one of the arm's hinges"), std::string::npos) << error.what();
+  }
 }
 
 TEST_F(KitchenMotion, IkRoundTripsRandomReachablePoses) {
@@ -208,7 +252,9 @@ TEST(TimeParameterization, StaysWithinTheLimitsAndStopsAtEveryWaypoint) {
   }
   for (size_t i = 1; i < speeds.size(); ++i) {
     const double dt = points[i + 1].time - points[i].time;
-    if (dt > 0.5 * step) EXPECT_LE(std::abs(speeds[i] - speeds[i - 1]) / dt, a * 1.5) << "at t = " << points[i].time;
+    if (dt > 0.5 * step) {
+      EXPECT_LE(std::abs(speeds[i] - speeds[i - 1]) / dt, a * 1.5) << "at t = " << points[i].time;
+    }
   }
   EXPECT_THROW(timeParameterize(waypoints, 0, a, step), MotionError);
 }

@@ -45,8 +45,21 @@ KinematicModel::KinematicModel(const mjModel* model, RobotSettings robot)
   rest_ = Eigen::Map<const Eigen::VectorXd>(robot_.rest_posture.data(), static_cast<Eigen::Index>(robot_.rest_posture.size()));
   if (rest_.size() != n) throw MotionError("robot.rest_posture has " + std::to_string(rest_.size()) + " values for " +
                                            std::to_string(n) + " arm joints");
+  std::vector<int> joints;
+  for (const auto& name : robot_.arm_joints) joints.push_back(jointId(model, name));
+  chain_ = std::make_unique<ArmChain>(model, joints, hand_site_);
   mju_copy(data_->qpos, model->qpos0, model->nq);
   setArm(rest_);
+}
+
+bool KinematicModel::beyondReach(const Eigen::Vector3d& point) {
+  return (point - chain_->firstAnchor(chainRoot())).norm() > chain_->reach();
+}
+
+Eigen::Isometry3d KinematicModel::chainRoot() {
+  mj_kinematics(model_, data_);
+  const int root = chain_->rootBody();
+  return poseFromMujoco(data_->xpos + 3 * root, data_->xmat + 9 * root);
 }
 
 KinematicModel::~KinematicModel() { mj_deleteData(data_); }
@@ -95,23 +108,18 @@ Eigen::Isometry3d KinematicModel::handPose(const Eigen::VectorXd& q) {
   return handPose();
 }
 
-bool KinematicModel::descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q, const IkSettings& s, bool position_only) {
+bool KinematicModel::descend(const Eigen::Isometry3d& root, const Eigen::Isometry3d& target, Eigen::VectorXd& q,
+                             const IkSettings& s, bool position_only) const {
   const int n = armDofs(), rows = position_only ? 3 : 6;
-  std::vector<mjtNum> jacp(3 * model_->nv), jacr(3 * model_->nv);
+  ArmChain::Jacobian full;
   for (int iteration = 0; iteration < s.max_iterations; ++iteration) {
-    const Eigen::Isometry3d hand = handPose(q);
+    const Eigen::Isometry3d hand = chain_->handPose(root, q, &full);
     Eigen::VectorXd error(rows);
     error.head<3>() = target.translation() - hand.translation();
     if (!position_only) error.tail<3>() = rotationError(target.linear(), hand.linear());
     const bool orientation_ok = position_only || error.tail<3>().norm() < s.orientation_tolerance;
     if (error.head<3>().norm() < s.position_tolerance && orientation_ok) return true;
-    mj_jacSite(model_, data_, jacp.data(), jacr.data(), hand_site_);
-    Eigen::MatrixXd jacobian(rows, n);
-    for (int j = 0; j < n; ++j) {
-      for (int r = 0; r < 3; ++r) jacobian(r, j) = jacp[r * model_->nv + arm_dofs_[j]];
-      if (!position_only)
-        for (int r = 0; r < 3; ++r) jacobian(3 + r, j) = jacr[r * model_->nv + arm_dofs_[j]];
-    }
+    const Eigen::MatrixXd jacobian = full.topRows(rows);
     const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() + s.damping * s.damping * Eigen::MatrixXd::Identity(rows, rows);
     const Eigen::MatrixXd pseudo_inverse = jacobian.transpose() * jjt.ldlt().solve(Eigen::MatrixXd::Identity(rows, rows));
     const Eigen::VectorXd null_space = (Eigen::MatrixXd::Identity(n, n) - pseudo_inverse * jacobian) * (rest_ - q);
@@ -122,13 +130,12 @@ bool KinematicModel::descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q
 
 std::optional<Eigen::VectorXd> KinematicModel::solveIk(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
                                                        const IkSettings& settings, std::mt19937& rng, bool position_only) {
-  const Eigen::VectorXd kept = arm();
+  const Eigen::Isometry3d root = chainRoot();
   std::optional<Eigen::VectorXd> solution;
   for (int attempt = 0; attempt <= settings.restarts && !solution; ++attempt) {
     Eigen::VectorXd q = attempt == 0 ? seed : randomArm(rng);
-    if (descend(target, q, settings, position_only)) solution = q;
+    if (descend(root, target, q, settings, position_only)) solution = q;
   }
-  setArm(kept);
   return solution;
 }
 

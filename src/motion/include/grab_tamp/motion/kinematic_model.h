@@ -1,8 +1,9 @@
 #pragma once
 // The robot's kinematics from the MuJoCo model itself: forward kinematics is
 // mj_kinematics on a private mjData that mirrors the world's state, and IK
-// is damped least squares on MuJoCo's site Jacobian, within joint limits,
-// with random restarts and a pull towards a rest posture.
+// is damped least squares on the Jacobian of the arm's chain (ArmChain, read
+// from the same model), within joint limits, with random restarts and a pull
+// towards a rest posture.
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <random>
 
+#include "grab_tamp/motion/arm_chain.h"
 #include "grab_tamp/motion/motion_settings.h"
 
 namespace grab_tamp::motion {
@@ -36,6 +38,9 @@ class KinematicModel {
   const Eigen::VectorXd& upperLimits() const { return upper_; }
   const Eigen::VectorXd& restPosture() const { return rest_; }
   const RobotSettings& robot() const { return robot_; }
+  // Whether no arm configuration can put the hand at `point`: it lies
+  // farther from the first arm joint than the chain's links reach at full stretch.
+  bool beyondReach(const Eigen::Vector3d& point);
 
   // Mirrors the world's whole state (qpos of size model->nq).
   void setWorldState(const double* qpos);
@@ -59,7 +64,9 @@ class KinematicModel {
                                          const IkSettings& settings, std::mt19937& rng, bool position_only = false);
 
  private:
-  bool descend(const Eigen::Isometry3d& target, Eigen::VectorXd& q, const IkSettings& settings, bool position_only);
+  Eigen::Isometry3d chainRoot();
+  bool descend(const Eigen::Isometry3d& root, const Eigen::Isometry3d& target, Eigen::VectorXd& q, const IkSettings& settings,
+               bool position_only) const;
 
   const mjModel* model_;
   mjData* data_;
@@ -67,6 +74,7 @@ class KinematicModel {
   std::vector<int> arm_qpos_, arm_dofs_;
   int base_qpos_[3] = {0, 0, 0};
   int hand_site_ = -1;
+  std::unique_ptr<ArmChain> chain_;
   Eigen::VectorXd lower_, upper_, rest_;
 };
 
