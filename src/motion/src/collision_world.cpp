@@ -157,6 +157,24 @@ std::pair<std::string, std::string> CollisionWorld::firstContact() {
   return {name(contact.first), name(contact.second)};
 }
 
+bool CollisionWorld::armTouchesItself(const Eigen::VectorXd& q) {
+  kinematics_.setArm(q);
+  placeRobot();
+  return touchesItself(nullptr);
+}
+
+bool CollisionWorld::touchesItself(std::pair<int, int>* contact) const {
+  for (const auto& [a, b] : self_pairs_) {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(robot_[a].object.get(), robot_[b].object.get(), request, result) > 0) {
+      if (contact) *contact = {robot_[a].geom, robot_[b].geom};
+      return true;
+    }
+  }
+  return false;
+}
+
 bool CollisionWorld::collides(std::pair<int, int>* contact) {
   placeRobot();
   const auto touches_world = [&](const Part& part) {
@@ -173,15 +191,7 @@ bool CollisionWorld::collides(std::pair<int, int>* contact) {
     if (touches_world(part)) return true;
   for (size_t index : held_parts_)  // what the hand carries moves with the robot
     if (touches_world(world_[index])) return true;
-  for (const auto& [a, b] : self_pairs_) {
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    if (fcl::collide(robot_[a].object.get(), robot_[b].object.get(), request, result) > 0) {
-      if (contact) *contact = {robot_[a].geom, robot_[b].geom};
-      return true;
-    }
-  }
-  return false;
+  return touchesItself(contact);
 }
 
 void CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents) {

@@ -1,5 +1,6 @@
 #include "grab_tamp/motion/manipulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -8,14 +9,17 @@ namespace grab_tamp::motion {
 namespace {
 
 constexpr double kStraightStep = 0.01;  // metres between IK steps of a straight hand motion
+constexpr double kStraightTurn = 0.05;  // radians the hand turns between them at most
 constexpr double kMaxStraightJump = 0.2;  // radians any joint may turn between two of them
 constexpr double kLift = 0.12;          // how high a picked object is lifted
+const double kLowerings[] = {kLift, kLift / 2};  // how far a placed object comes down to its release
 const double kReleaseClearances[] = {0.005, 0.015, 0.03};  // metres above its support an object is let go
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
 constexpr double kPastLimit = 0.05;     // radians past a joint limit that count as at it
 constexpr int kStandingSamples = 120;  // collision-free stands whose reach is checked,
 constexpr int kStandingDraws = 1500;   // of at most this many drawn: most land in the fixtures
+constexpr size_t kRememberedStands = 8;  // the latest stands found, tried before any drawn
 constexpr int kStandAttempts = 3;      // stands chosen again after the base stopped off its goal
 constexpr int kGoalAttempts = 3;       // arm configurations tried for one hand pose when planning times out
 constexpr double kReachMargin = 0.04;   // metres of reach a stand keeps in hand beyond every pose
@@ -24,7 +28,11 @@ constexpr double kNudge = 0.02;        // steps of the search for a free base po
 const double kArmNudges[] = {0.1, 0.25, 0.5};  // radians per joint: the search for a free arm configuration next to a stuck one
 constexpr int kArmNudgeSamples = 40;           // per spread
 constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest posture, a random one
-const Eigen::Vector3d kCarriedHand(0.35, 0.0, 1.15);  // the hand of a driving robot that carries something, base frame
+// Where the hand of a driving robot holds what it carries, in the base's
+// frame, the first that is free: drawn in high, or further out and lower
+// where a wide object or the hand's turn would touch the head.
+const Eigen::Vector3d kCarriedHands[] = {{0.35, 0.0, 1.15}, {0.45, 0.0, 1.15}, {0.55, 0.0, 1.15}, {0.45, 0.0, 1.25},
+                                         {0.55, 0.0, 1.25}, {0.65, 0.0, 1.25}, {0.45, 0.0, 1.05}, {0.55, 0.0, 1.05}};
 // Close to a counter the rest posture's hand (0.94 m) is in it: the base
 // first backs off by one of these (metres) to tuck the arm.
 const double kBackOffs[] = {0.1, 0.2, 0.3};
@@ -98,6 +106,8 @@ bool Manipulator::withinReach(const Eigen::Isometry3d& pose) {
 }
 
 bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
+  for (const auto& pose : poses)  // most stands fail here, before any IK
+    if (kinematics_->beyondReach(pose.translation())) return false;
   bool reachable = true;
   for (size_t i = 0; i < poses.size() && reachable; ++i) {
     if (checks.zone && i == checks.zone->from_pose) collisions_->ignoreObjectsIn(checks.zone->centre, checks.zone->half_extents);
@@ -117,11 +127,11 @@ std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isome
   const bool here = reachableFromHere(poses, checks);  // no drive when the base already stands well
   kinematics_->setArm(arm);
   if (here) return kept;
+  std::optional<BasePose> found = rememberedStand(poses, checks);
   const Eigen::Vector3d point = poses.front().translation();
   std::uniform_real_distribution<double> distance(kStandMin, kStandMax), lateral(-kStandLateral, kStandLateral);
   std::uniform_real_distribution<double> anywhere(-M_PI, M_PI);
   std::normal_distribution<double> turn(0.0, kStandTurn);
-  std::optional<BasePose> found;
   const Eigen::VectorXd driving = drivingPosture(arm);
   // Half the draws behind the hand's heading, half from all round (a
   // heading along the counter leaves no room behind it), facing the point.
@@ -136,7 +146,28 @@ std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isome
   }
   kinematics_->setBase(kept);
   kinematics_->setArm(arm);
+  if (found) remember(*found);
   return found;
+}
+
+// A stand that served one motion often serves the next at the same place:
+// putting back what was picked, pouring where the last pour was.
+std::optional<BasePose> Manipulator::rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
+  const Eigen::VectorXd driving = drivingPosture(kinematics_->arm());
+  for (const BasePose& stand : stands_) {
+    kinematics_->setBase(stand);
+    if (!collisions_->armInCollision(driving) && reachableFromHere(poses, checks)) return stand;
+  }
+  return std::nullopt;
+}
+
+void Manipulator::remember(const BasePose& stand) {
+  auto same = [&](const BasePose& other) {
+    return std::hypot(other.x - stand.x, other.y - stand.y) + std::abs(other.yaw - stand.yaw) < kCloseEnough;
+  };
+  stands_.erase(std::remove_if(stands_.begin(), stands_.end(), same), stands_.end());
+  stands_.push_front(stand);
+  if (stands_.size() > kRememberedStands) stands_.pop_back();
 }
 
 // An empty hand drives tucked in at the rest posture; a full one with the
@@ -169,14 +200,23 @@ Outcome Manipulator::tuckArm() {
   return moveArmTo(tuck);
 }
 
+// Free where the robot stands if it can be, else free of the robot itself:
+// the tuck backs off from what it touches here, and each stand is checked with it.
 void Manipulator::chooseCarryPosture() {
   sync();
   const BasePose base = kinematics_->base();
   const Eigen::VectorXd arm = kinematics_->arm();
   Eigen::Isometry3d carried = kinematics_->handPose(arm);
-  carried.translation() = Eigen::Vector3d(base.x, base.y, 0) +
-                          Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * kCarriedHand;
-  carry_posture_ = freeIk(carried, arm);
+  std::optional<Eigen::VectorXd> touching_the_world;
+  carry_posture_.reset();
+  for (const Eigen::Vector3d& hand : kCarriedHands) {
+    carried.translation() = Eigen::Vector3d(base.x, base.y, 0) + Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * hand;
+    if ((carry_posture_ = freeIk(carried, arm))) break;
+    if (touching_the_world) continue;
+    const auto q = kinematics_->solveIk(carried, arm, settings_.ik, rng_);
+    if (q && !collisions_->armTouchesItself(*q)) touching_the_world = q;
+  }
+  if (!carry_posture_) carry_posture_ = touching_the_world;
   kinematics_->setArm(arm);
 }
 
@@ -348,10 +388,16 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
   std::vector<Eigen::VectorXd> waypoints{kinematics_->arm()};
   const Eigen::Isometry3d from = kinematics_->handPose(waypoints.back());
   const double length = (to.translation() - from.translation()).norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / kStraightStep)));
+  const double angle = Eigen::AngleAxisd(to.linear() * from.linear().transpose()).angle();
+  const int steps = std::max({1, static_cast<int>(std::ceil(length / kStraightStep)), static_cast<int>(std::ceil(angle / kStraightTurn))});
+  // The hand turns on the way as well: a heavy object may have tipped it
+  // from the pose it was sent to, and one IK step cannot turn it back.
+  const Eigen::Quaterniond turn_from(from.linear()), turn_to(to.linear());
   for (int k = 1; k <= steps; ++k) {
-    Eigen::Isometry3d target = to;
-    target.translation() = from.translation() + (to.translation() - from.translation()) * (static_cast<double>(k) / steps);
+    const double t = static_cast<double>(k) / steps;
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.linear() = turn_from.slerp(t, turn_to).toRotationMatrix();
+    target.translation() = from.translation() + (to.translation() - from.translation()) * t;
     const auto q = kinematics_->solveIk(target, waypoints.back(), continuousIk(), rng_);
     if (!q || (*q - waypoints.back()).cwiseAbs().maxCoeff() > kMaxStraightJump)
       return failed(Failure::IkFailure, "a straight hand motion leaves the arm's reach");
@@ -451,10 +497,11 @@ Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   // An object may sit lower in the hand than it was seen (a grasp settles,
   // a pour pulls): where the planned height touches the support, it is
   // released a little higher.
-  for (size_t k = 0; k < std::size(kReleaseClearances) && !stand; ++k) {
-    release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + kReleaseClearances[k]);
+  // At the edge of the arm's reach, it comes down from less high.
+  for (size_t k = 0; k < std::size(kReleaseClearances) * std::size(kLowerings) && !stand; ++k) {
+    release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + kReleaseClearances[k % std::size(kReleaseClearances)]);
     above = release_pose;
-    above.translation().z() += kLift;
+    above.translation().z() += kLowerings[k / std::size(kReleaseClearances)];
     stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
   }
   if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
@@ -473,6 +520,8 @@ Outcome Manipulator::placeBack() {
 Outcome Manipulator::release(double distance) {
   if (held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds nothing to release");
   phase("release");
+  sync();
+  released_at_ = (kinematics_->handPose(kinematics_->arm()) * hand_in_object_.inverse()).translation();
   controller_.open(grasps_.open_width);
   collisions_->detach();
   held_.clear();

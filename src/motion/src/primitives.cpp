@@ -100,6 +100,16 @@ Outcome carryEndDown(Manipulator& manipulator, const std::vector<Eigen::Vector3d
   return outcome;
 }
 
+// The believed object where the hand let it go: a grasp that settled or a
+// base that stopped off its goal leave it a little off the target.
+Outcome believeReleased(Outcome put_down, core::ObjectEvidence& object, const Manipulator& manipulator) {
+  if (put_down) {
+    object.position[0] = manipulator.releasedAt().x();
+    object.position[1] = manipulator.releasedAt().y();
+  }
+  return put_down;
+}
+
 class Navigate : public Primitive {
  public:
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
@@ -173,10 +183,10 @@ class Place : public Primitive {
     const Eigen::Vector3d grasp_offset = m.heldPoseAtGrasp().linear() * m.handInObject().translation();
     const Outcome placed = m.place(bottom + Eigen::Vector3d(grasp_offset.x(), grasp_offset.y(), 0));
     if (placed) {
-      args.object->position = {bottom.x(), bottom.y(), bottom.z() + heightOf(*args.object) / 2};
+      args.object->position[2] = bottom.z() + heightOf(*args.object) / 2;
       args.object->region = args.region ? args.region->id : args.target->region;
     }
-    return placed;
+    return believeReleased(placed, *args.object, m);
   }
 };
 
@@ -214,7 +224,7 @@ class Pour : public Primitive {
       outcome = m.carry({ready, tiltedPose(context.settings.pour_tilt, towards), ready});
     }
     if (!outcome) return outcome;
-    return m.placeBack();
+    return believeReleased(m.placeBack(), *args.object, m);
   }
 };
 
@@ -240,7 +250,7 @@ class IntoVessel : public Primitive {
       if (!stir_) break;
       if (Outcome up = m.stroke(hover); !up) return up;
     }
-    if (stir_) return m.placeBack();
+    if (stir_) return believeReleased(m.placeBack(), *args.object, m);
     const Outcome released = m.release(context.settings.hover);
     if (released) {
       args.object->position = {rim.x(), rim.y(), rim.z()};

@@ -27,7 +27,9 @@ class CollisionWorld {
   // Whether the robot, in the mirror's base pose and arm configuration `q`,
   // touches the world or itself. Updates the mirror's arm.
   bool armInCollision(const Eigen::VectorXd& q);
-  // The same for the mirror's current configuration.
+  // Whether the robot touches itself at `q`, whatever the world. Updates the mirror's arm.
+  bool armTouchesItself(const Eigen::VectorXd& q);
+  // The same as armInCollision for the mirror's current configuration.
   bool inCollision();
   // The geom names of the first colliding pair, for a reason; empty when free.
   std::pair<std::string, std::string> firstContact();
@@ -56,6 +58,7 @@ class CollisionWorld {
   void restoreIgnored();
   bool isFinger(const Part& part) const;
   bool collides(std::pair<int, int>* contact);
+  bool touchesItself(std::pair<int, int>* contact) const;
 
   KinematicModel& kinematics_;
   std::vector<Part> robot_, world_;

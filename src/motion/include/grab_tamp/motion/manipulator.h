@@ -4,6 +4,7 @@
 // line, grasp and release. Motions run on a Controller (the simulator in
 // tests, the sim bridge's trajectory actions in the node); the collision
 // world is refreshed from the controller's state before each.
+#include <deque>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -106,6 +107,9 @@ class Manipulator {
   Eigen::Isometry3d heldPoseAtGrasp() const;
   // The hand in the held object's frame.
   const Eigen::Isometry3d& handInObject() const { return hand_in_object_; }
+  // Where the last object let go was, by the arm's own kinematics at the
+  // release: its centre, as it was perceived in the hand.
+  const Eigen::Vector3d& releasedAt() const { return released_at_; }
   // Called with the name of each phase as it starts (approach, grasp, lift, ...).
   void onPhase(std::function<void(const std::string&)> callback) { phase_ = std::move(callback); }
 
@@ -130,6 +134,8 @@ class Manipulator {
   void chooseCarryPosture();
   bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
+  std::optional<BasePose> rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
+  void remember(const BasePose& stand);
   Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
                         size_t ik_only_from = std::numeric_limits<size_t>::max());
   Outcome followArmPath(const std::vector<Eigen::VectorXd>& waypoints, double speed_fraction);
@@ -146,9 +152,11 @@ class Manipulator {
   double held_height_ = 0;       // from the object's bottom to the hand site
   Eigen::Isometry3d grasp_hand_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d hand_in_object_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d released_at_ = Eigen::Vector3d::Zero();
   std::function<void(const std::string&)> phase_;
-  std::optional<Eigen::VectorXd> carry_posture_;
-  bool escaping_ = false;  // rising out of a start in collision, once  // how the arm holds what it carries while the base drives
+  std::optional<Eigen::VectorXd> carry_posture_;  // how the arm holds what it carries while the base drives
+  std::deque<BasePose> stands_;  // the latest stands found, newest first
+  bool escaping_ = false;  // rising out of a start in collision, once
 };
 
 }  // namespace grab_tamp::motion
