@@ -53,6 +53,39 @@ TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
   EXPECT_LT(std::hypot(velocity[3], std::hypot(velocity[4], velocity[5])), 0.01) << "the cup is still moving";
 }
 
+// The pose of `body` in the hand's frame: position and rotation angle.
+std::pair<Eigen::Vector3d, Eigen::Quaterniond> inHand(const sim::SimWorld& world, const char* body) {
+  const mjData* d = world.data();
+  const int hand = mj_name2id(world.model(), mjOBJ_BODY, sim::kHandBody), object = mj_name2id(world.model(), mjOBJ_BODY, body);
+  const Eigen::Quaterniond hand_turn(d->xquat[4 * hand], d->xquat[4 * hand + 1], d->xquat[4 * hand + 2], d->xquat[4 * hand + 3]);
+  const Eigen::Quaterniond object_turn(d->xquat[4 * object], d->xquat[4 * object + 1], d->xquat[4 * object + 2], d->xquat[4 * object + 3]);
+  const Eigen::Vector3d offset = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * object) - Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * hand);
+  return {hand_turn.conjugate() * offset, hand_turn.conjugate() * object_turn};
+}
+
+// A heavy pot held by its rim stays where the hand holds it: the weld, not
+// the squeezing fingers, holds it, and it does not rattle in the hand.
+TEST(Manipulation, APotHeldByItsRimStaysPutInTheHand) {
+  ompl::RNG::setSeed(7);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
+  const core::ObjectEvidence pot = observed(world, "pot");
+  SimController controller(world);
+  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  const Outcome picked = manipulator.pick(pot);
+  ASSERT_TRUE(picked) << toString(picked.failure) << ": " << picked.detail;
+  ASSERT_EQ(manipulator.held(), "soup_pot_1");
+  const auto [offset, turn] = inHand(world, "soup_pot_1");
+  double moved = 0, turned = 0;
+  for (int sample = 0; sample < 50; ++sample) {
+    world.step(0.02);
+    const auto [now_offset, now_turn] = inHand(world, "soup_pot_1");
+    moved = std::max(moved, (now_offset - offset).norm());
+    turned = std::max(turned, now_turn.angularDistance(turn));
+  }
+  EXPECT_LT(moved, 0.003) << "metres the pot moved in the hand";
+  EXPECT_LT(turned, 0.02) << "radians the pot turned in the hand";
+}
+
 // An object the detector might have reported, standing on the counter.
 core::ObjectEvidence phantomCup(double x, double y, double z = 0.97) {
   core::ObjectEvidence cup;

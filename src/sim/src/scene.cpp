@@ -343,9 +343,11 @@ ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& dom
     objects += "    <body name=\"" + object.id + "\" pos=\"" + vec({at[0], at[1], at[2]}) + "\" euler=\"0 0 " + fmt(yaw) + "\">";
     if (movable(object)) {
       objects += "<freejoint name=\"" + object.id + "/free\"/>";
-      // A grasp attaches the object to the hand by this weld, off until the fingers close on it.
+      // A grasp attaches the object to the hand by this weld, off until the
+      // fingers close on it. Stiffer than MuJoCo's default time constant of
+      // 0.02 s, under which a pot held by its rim rattled out of its pose in the hand.
       welds += "    <weld name=\"" + graspWeldName(object.id) + "\" body1=\"" + std::string(kHandBody) + "\" body2=\"" + object.id +
-               "\" active=\"false\"/>\n";
+               "\" active=\"false\" solref=\"0.005 1\"/>\n";
     }
     objects += ShapeWriter(object).geoms() + "</body>\n";
   }
