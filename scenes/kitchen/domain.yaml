@@ -11,5 +11,5 @@ regions:
   C1: {kind: cabinet, site: region_C1, area: [0.14, 0.25], joint: C1_hinge, open: 1.7}
   C2: {kind: cabinet, site: region_C2, area: [0.14, 0.25], joint: C2_hinge, open: 1.7}
   B1: {kind: bin, site: region_B1, area: [0.12, 0.12], joint: B1_hinge, open: 1.8}
-  place_1: {kind: surface, site: region_place_1, area: [0.15, 0.15]}
-  place_2: {kind: surface, site: region_place_2, area: [0.15, 0.15]}
+  place_1: {kind: surface, site: region_place_1, area: [0.15, 0.25]}   # a setting for a bowl and a cup side by side
+  place_2: {kind: surface, site: region_place_2, area: [0.15, 0.25]}
