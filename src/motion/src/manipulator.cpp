@@ -29,13 +29,17 @@ const double kArmNudges[] = {0.1, 0.25, 0.5};  // radians per joint: the search 
 constexpr int kArmNudgeSamples = 40;           // per spread
 constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest posture, a random one
 // Where the hand of a driving robot holds what it carries, in the base's
-// frame, the first that is free: drawn in high, or further out and lower
-// where a wide object or the hand's turn would touch the head.
-const Eigen::Vector3d kCarriedHands[] = {{0.35, 0.0, 1.15}, {0.45, 0.0, 1.15}, {0.55, 0.0, 1.15}, {0.45, 0.0, 1.25},
-                                         {0.55, 0.0, 1.25}, {0.65, 0.0, 1.25}, {0.45, 0.0, 1.05}, {0.55, 0.0, 1.05}};
+// frame, the first that is free: drawn in high, or further out where a wide
+// object or the hand's turn would touch the head; never so low that what
+// hangs from the hand meets a counter.
+const Eigen::Vector3d kCarriedHands[] = {{0.35, 0.0, 1.15}, {0.45, 0.0, 1.15}, {0.55, 0.0, 1.15}, {0.65, 0.0, 1.15},
+                                         {0.45, 0.0, 1.25}, {0.55, 0.0, 1.25}, {0.65, 0.0, 1.25}};
 // Close to a counter the rest posture's hand (0.94 m) is in it: the base
-// first backs off by one of these (metres) to tuck the arm.
+// first backs off by one of these (metres) to tuck the arm. A tuck that
+// would touch something were the base this much further forward counts as
+// touching: the arm ends a little off its posture.
 const double kBackOffs[] = {0.1, 0.2, 0.3};
+constexpr double kTuckClearance = 0.03;
 // The fingers close this far under the perceived width: they press the
 // object and centre a thin one between them, but a thin wall, squeezed harder,
 // lets the pads through.
@@ -47,6 +51,9 @@ constexpr double kNear = 0.02;          // slack around a perceived box that sti
 constexpr double kStandMin = 0.3, kStandMax = 0.8, kStandLateral = 0.25, kStandTurn = 0.3;
 
 double headingOf(const Eigen::Vector3d& direction) { return std::atan2(direction.y(), direction.x()); }
+BasePose ahead(const BasePose& base, double distance) {
+  return {base.x + distance * std::cos(base.yaw), base.y + distance * std::sin(base.yaw), base.yaw};
+}
 
 Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
 
@@ -178,16 +185,24 @@ Eigen::VectorXd Manipulator::drivingPosture(const Eigen::VectorXd& arm) const {
   return carry_posture_ ? *carry_posture_ : arm;
 }
 
+bool Manipulator::tuckFits(const BasePose& base, const Eigen::VectorXd& tuck) {
+  kinematics_->setBase(ahead(base, kTuckClearance));
+  const bool fits = !collisions_->armInCollision(tuck);
+  kinematics_->setBase(base);
+  return fits && !collisions_->armInCollision(tuck);
+}
+
 Outcome Manipulator::tuckArm() {
   escapeCollision();  // the base cannot back off with an arm that touches something
   sync();
   const Eigen::VectorXd arm = kinematics_->arm(), tuck = drivingPosture(arm);
   const BasePose base = kinematics_->base();
-  if (collisions_->armInCollision(tuck)) {
+  const bool tuck_fits_here = tuckFits(base, tuck);
+  kinematics_->setArm(arm);
+  if (!tuck_fits_here) {
     for (const double back : kBackOffs) {
-      const BasePose behind{base.x - back * std::cos(base.yaw), base.y - back * std::sin(base.yaw), base.yaw};
-      kinematics_->setBase(behind);
-      const bool tuck_fits = !collisions_->armInCollision(tuck);
+      const BasePose behind = ahead(base, -back);
+      const bool tuck_fits = tuckFits(behind, tuck);
       kinematics_->setBase(base);
       kinematics_->setArm(arm);
       if (!tuck_fits) continue;

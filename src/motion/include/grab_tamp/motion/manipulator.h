@@ -128,6 +128,8 @@ class Manipulator {
   std::optional<Eigen::VectorXd> freeArmNear(const Eigen::VectorXd& arm);
   // Into the driving posture; backs the base off first where the posture touches something.
   Outcome tuckArm();
+  // Whether `tuck` is free at `base`, and a little ahead of it. Leaves the mirror's arm at `tuck`.
+  bool tuckFits(const BasePose& base, const Eigen::VectorXd& tuck);
   IkSettings continuousIk() const;
   void followBasePath(const std::vector<BasePose>& poses);
   std::optional<BasePose> freeBaseNear(const BasePose& base);
