@@ -260,6 +260,11 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,
                   std::string("base: ") + toString(path.status) + " " + path.detail);
   followBasePath(path.waypoints);
+  // Stopped a little off its goal, within the margin of a fixture: every
+  // arm motion from here would start in collision.
+  sync();
+  if (collisions_->inCollision())
+    if (const auto free = freeBaseNear(kinematics_->base())) followBasePath({kinematics_->base(), *free});
   return {};
 }
 
