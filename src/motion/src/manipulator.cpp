@@ -512,24 +512,30 @@ Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   const double height = held_evidence_.extents.height->value, length = held_evidence_.extents.length->value;
   const GraspZone zone{bottom + Eigen::Vector3d(0, 0, height / 2),
                        Eigen::Vector3d(length / 2 + kNear, length / 2 + kNear, height / 2 + kNear), 1};
-  Eigen::Isometry3d release_pose = grasp_hand_, above;
-  std::optional<BasePose> stand;
   // An object may sit lower in the hand than it was seen (a grasp settles,
   // a pour pulls): where the planned height touches the support, it is
-  // released a little higher.
-  // At the edge of the arm's reach, it comes down from less high.
-  for (size_t k = 0; k < std::size(kReleaseClearances) * std::size(kLowerings) && !stand; ++k) {
+  // released a little higher. At the edge of the arm's reach, it comes down
+  // from less high. Where the base stopped off its stand and the arm no
+  // longer reaches, the next height is tried from where it stands.
+  Outcome last = failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
+  for (size_t k = 0; k < std::size(kReleaseClearances) * std::size(kLowerings); ++k) {
+    Eigen::Isometry3d release_pose = grasp_hand_;
     release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + kReleaseClearances[k % std::size(kReleaseClearances)]);
-    above = release_pose;
+    Eigen::Isometry3d above = release_pose;
     above.translation().z() += kLowerings[k / std::size(kReleaseClearances)];
-    stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
+    const auto stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
+    if (!stand) continue;
+    if (Outcome driven = driveBase(*stand); !driven) return driven;
+    Outcome lowered = moveArmBeforeStraight(above, release_pose);
+    if (lowered) {
+      phase("lower");
+      lowered = moveHandStraight(release_pose);
+    }
+    if (lowered) return release(grasps_.approach);
+    if (lowered.failure != Failure::IkFailure) return lowered;
+    last = lowered;
   }
-  if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
-  if (Outcome driven = driveBase(*stand); !driven) return driven;
-  if (Outcome reached = moveArmBeforeStraight(above, release_pose); !reached) return reached;
-  phase("lower");
-  if (Outcome down = moveHandStraight(release_pose); !down) return down;
-  return release(grasps_.approach);
+  return last;
 }
 
 Outcome Manipulator::placeBack() {
