@@ -67,8 +67,9 @@ class Manipulator {
   Manipulator(const mjModel* model, MotionSettings settings, Controller& controller, unsigned seed);
 
   // A collision-free base pose from which IK reaches every hand pose of
-  // `poses`: sampled behind the first pose along `heading` (the direction
-  // the hand approaches in), facing it.
+  // `poses`: where the base stands, else one of the last stands found, else
+  // sampled behind the first pose along `heading` (the direction the hand
+  // approaches in), facing it.
   std::optional<BasePose> standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading,
                                        const PoseChecks& checks = {});
   Outcome driveBase(const BasePose& goal);
