@@ -52,8 +52,11 @@ KinematicModel::KinematicModel(const mjModel* model, RobotSettings robot)
   setArm(rest_);
 }
 
-bool KinematicModel::beyondReach(const Eigen::Vector3d& point) {
-  return (point - chain_->firstAnchor(chainRoot())).norm() > chain_->reach();
+bool KinematicModel::beyondReach(const std::vector<Eigen::Isometry3d>& poses) {
+  const Eigen::Vector3d shoulder = chain_->firstAnchor(chainRoot());
+  for (const auto& pose : poses)
+    if ((pose.translation() - shoulder).norm() > chain_->reach()) return true;
+  return false;
 }
 
 Eigen::Isometry3d KinematicModel::chainRoot() {

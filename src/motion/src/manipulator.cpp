@@ -113,8 +113,7 @@ bool Manipulator::withinReach(const Eigen::Isometry3d& pose) {
 }
 
 bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
-  for (const auto& pose : poses)  // most stands fail here, before any IK
-    if (kinematics_->beyondReach(pose.translation())) return false;
+  if (kinematics_->beyondReach(poses)) return false;  // most stands fail here, before any IK
   bool reachable = true;
   for (size_t i = 0; i < poses.size() && reachable; ++i) {
     if (checks.zone && i == checks.zone->from_pose) collisions_->ignoreObjectsIn(checks.zone->centre, checks.zone->half_extents);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <vector>
 
 #include "grab_tamp/motion/arm_chain.h"
 #include "grab_tamp/motion/motion_settings.h"
@@ -38,9 +39,9 @@ class KinematicModel {
   const Eigen::VectorXd& upperLimits() const { return upper_; }
   const Eigen::VectorXd& restPosture() const { return rest_; }
   const RobotSettings& robot() const { return robot_; }
-  // Whether no arm configuration can put the hand at `point`: it lies
+  // Whether no arm configuration can put the hand at one of `poses`: it lies
   // farther from the first arm joint than the chain's links reach at full stretch.
-  bool beyondReach(const Eigen::Vector3d& point);
+  bool beyondReach(const std::vector<Eigen::Isometry3d>& poses);
 
   // Mirrors the world's whole state (qpos of size model->nq).
   void setWorldState(const double* qpos);
