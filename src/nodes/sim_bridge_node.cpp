@@ -37,6 +37,7 @@
 #include <thread>
 
 #include "grab_tamp/sim/goal_checker.h"
+#include "grab_tamp/sim/joint_trajectory.h"
 #include "grab_tamp/sim/robot_links.h"
 #include "markers.h"
 
@@ -390,7 +391,7 @@ class SimBridge {
         server.setAborted(result, result.message);
         return;
       }
-      active.points.emplace_back(point.time_from_start.toSec(), point.positions);
+      active.waypoints.push_back({point.time_from_start.toSec(), point.positions});
     }
     try {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -406,7 +407,10 @@ class SimBridge {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (server.isPreemptRequested()) {
-          active_.erase(name);  // the joints hold the targets they had
+          const ActiveTrajectory& active = active_[name];  // the joints stop at the targets they had
+          const double t = world_->data()->time - active.start;
+          world_->setJointTargets(active.joints, sim::trajectoryAt(active.from, active.waypoints, t).positions);
+          active_.erase(name);
           result.message = "preempted";
           server.setPreempted(result);
           return;
@@ -429,19 +433,9 @@ class SimBridge {
     const double now = world_->data()->time;
     for (auto& [name, active] : active_) {
       const double t = now - active.start;
-      std::vector<double> from = active.from, target = active.points.empty() ? active.from : active.points.back().second;
-      double previous = 0;
-      for (const auto& [time, positions] : active.points) {
-        if (t < time) {
-          const double fraction = std::clamp((t - previous) / std::max(time - previous, kControlPeriod), 0.0, 1.0);
-          for (size_t j = 0; j < from.size(); ++j) target[j] = from[j] + fraction * (positions[j] - from[j]);
-          break;
-        }
-        from = positions;
-        previous = time;
-      }
-      world_->setJointTargets(active.joints, target);
-      active.done = t >= (active.points.empty() ? 0.0 : active.points.back().first) + kSettleSeconds;
+      const sim::JointTargets targets = sim::trajectoryAt(active.from, active.waypoints, t);
+      world_->setJointTargets(active.joints, targets.positions, targets.velocities);
+      active.done = t >= (active.waypoints.empty() ? 0.0 : active.waypoints.back().time) + kSettleSeconds;
     }
   }
 
@@ -482,7 +476,7 @@ class SimBridge {
   struct ActiveTrajectory {
     std::vector<std::string> joints;
     std::vector<double> from;  // the joints' positions when it started
-    std::vector<std::pair<double, std::vector<double>>> points;  // (seconds from its start, positions)
+    std::vector<sim::Waypoint> waypoints;
     double start = 0;
     bool done = false;
   };

@@ -23,6 +23,7 @@ add_library(grab_tamp_sim
   src/offscreen_renderer.cpp
   src/scene.cpp
   src/sim_world.cpp
+  src/joint_trajectory.cpp
   src/process_model.cpp
   src/goal_checker.cpp
   src/robot_links.cpp

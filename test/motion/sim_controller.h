@@ -9,6 +9,7 @@
 #include "grab_tamp/motion/primitives.h"
 #include "grab_tamp/perception/association.h"
 #include "grab_tamp/perception/observation.h"
+#include "grab_tamp/sim/joint_trajectory.h"
 #include "grab_tamp/sim/process_model.h"
 #include "perception/sim_sensor_frames.h"
 
@@ -60,15 +61,20 @@ class SimController : public motion::Controller {
     step(kFingerTime);
   }
   void follow(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) {
-    const double start = world_.data()->time;
-    for (const auto& point : trajectory) {
-      world_.setJointTargets(joints, {point.positions.data(), point.positions.data() + point.positions.size()});
-      while (world_.data()->time - start < point.time) step(world_.model()->opt.timestep);
+    std::vector<double> from;
+    for (const auto& joint : joints) from.push_back(world_.jointPosition(joint));
+    std::vector<sim::Waypoint> waypoints;
+    for (const auto& point : trajectory)
+      waypoints.push_back({point.time, {point.positions.data(), point.positions.data() + point.positions.size()}});
+    const double start = world_.data()->time, end = waypoints.empty() ? 0.0 : waypoints.back().time;
+    for (double t = 0; t < end + kSettle; t = world_.data()->time - start) {  // as the sim bridge does, every control period
+      const sim::JointTargets targets = sim::trajectoryAt(from, waypoints, t);
+      world_.setJointTargets(joints, targets.positions, targets.velocities);
+      step(kControlPeriod);
     }
-    step(kSettle);
   }
 
-  static constexpr double kSettle = 0.4, kFingerTime = 0.5;
+  static constexpr double kSettle = 0.4, kFingerTime = 0.5, kControlPeriod = 0.02;
   sim::SimWorld& world_;
   sim::ProcessModel* process_;
 };

@@ -1,6 +1,7 @@
 // Every variant composes, loads and renders; hidden objects stay unseen until
 // their region is opened; poses are jittered reproducibly; bad variant files
-// get messages that name the file and field.
+// get messages that name the file and field; the world's joints follow
+// trajectories without lagging them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <set>
 
 #include "core/test_support.h"
+#include "grab_tamp/sim/joint_trajectory.h"
 #include "grab_tamp/sim/sim_world.h"
 
 namespace grab_tamp::test {
@@ -121,6 +123,43 @@ TEST(Variants, TheSeedJittersPosesReproduciblyWithinBounds) {
   EXPECT_NE(first, other);
   EXPECT_NEAR(first[0], other[0], 0.021);  // jitter: 0.01 m each way
   EXPECT_NEAR(first[1], other[1], 0.021);
+}
+
+TEST(JointTrajectory, GoesStraightBetweenWaypointsFromWhereTheJointsWere) {
+  const std::vector<Waypoint> waypoints{{1.0, {1.0, -2.0}}, {3.0, {2.0, -2.0}}};
+  const JointTargets first = trajectoryAt({0.0, 0.0}, waypoints, 0.25);
+  EXPECT_DOUBLE_EQ(first.positions[0], 0.25);
+  EXPECT_DOUBLE_EQ(first.positions[1], -0.5);
+  EXPECT_DOUBLE_EQ(first.velocities[0], 1.0);
+  EXPECT_DOUBLE_EQ(first.velocities[1], -2.0);
+  const JointTargets second = trajectoryAt({0.0, 0.0}, waypoints, 2.0);
+  EXPECT_DOUBLE_EQ(second.positions[0], 1.5);
+  EXPECT_DOUBLE_EQ(second.velocities[0], 0.5);
+  EXPECT_DOUBLE_EQ(second.velocities[1], 0.0);
+  const JointTargets after = trajectoryAt({0.0, 0.0}, waypoints, 5.0);
+  EXPECT_EQ(after.positions, (std::vector<double>{2.0, -2.0}));
+  EXPECT_EQ(after.velocities, (std::vector<double>{0.0, 0.0}));
+}
+
+// The largest gap between the base's yaw and its target while it turns at
+// 0.5 rad/s, the motion limits' base speed, for 1.5 s.
+double turningLag(SimWorld& world, bool with_velocity) {
+  const double start = world.jointPosition("base_yaw"), speed = 0.5, period = 0.02;
+  double lag = 0;
+  for (double t = 0; t < 1.5; t += period) {
+    world.setJointTargets({"base_yaw"}, {start + speed * t}, with_velocity ? std::vector<double>{speed} : std::vector<double>{});
+    world.step(period);
+    if (t > 0.5) lag = std::max(lag, std::abs(start + speed * (t + period) - world.jointPosition("base_yaw")));
+  }
+  return lag;
+}
+
+TEST(SimWorld, AJointMovingAtItsTargetsVelocityKeepsUpWithIt) {
+  SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", 1);
+  const double lag_at_rest = turningLag(world, false), lag_moving = turningLag(world, true);
+  EXPECT_GT(lag_at_rest, 0.015);  // the joint's damping against a bare position target: 0.025 rad
+  // What is left is the target held for a control period: half its travel, 5 mrad.
+  EXPECT_LT(lag_moving, 0.006) << "lag without the velocity: " << lag_at_rest;
 }
 
 TEST(Variants, BadFilesNameTheFileAndField) {

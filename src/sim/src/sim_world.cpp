@@ -47,12 +47,17 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
       if (variant_.objects[i].id == object) object_of_geom_[geom] = static_cast<int>(i);
   }
   const int torso = requireId(model(), mjOBJ_BODY, "torso");
-  for (int joint = 0; joint < model()->njnt; ++joint)
+  controlled_of_actuator_.assign(model()->nu, -1);
+  for (int actuator = 0; actuator < model()->nu; ++actuator) {
+    if (model()->actuator_trntype[actuator] != mjTRN_JOINT) continue;
+    const int joint = model()->actuator_trnid[2 * actuator];
+    ControlledDof controlled;
+    controlled.dof = model()->jnt_dofadr[joint];
     for (int body = model()->jnt_bodyid[joint]; body > 0; body = model()->body_parentid[body])
-      if (body == torso) {
-        gravity_compensated_dofs_.push_back(model()->jnt_dofadr[joint]);
-        break;
-      }
+      controlled.gravity_compensated = controlled.gravity_compensated || body == torso;
+    controlled_of_actuator_[actuator] = static_cast<int>(controlled_.size());
+    controlled_.push_back(controlled);
+  }
   goHome(scenes_dir + "/robot/home.yaml");
   mj_forward(model(), data());
   step(kSettleSeconds);
@@ -98,7 +103,9 @@ void SimWorld::step(double seconds) {
   for (int i = 0; i < steps; ++i) {
     // The arm's controller compensates gravity, as a real one does: the
     // position actuators then track instead of sagging under the links' weight.
-    for (int dof : gravity_compensated_dofs_) data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
+    for (const auto& controlled : controlled_)
+      data_->qfrc_applied[controlled.dof] =
+          (controlled.gravity_compensated ? data_->qfrc_bias[controlled.dof] : 0.0) + controlled.feedforward;
     approachFingerOpening(model()->opt.timestep);
     // It knows its payload too: a held object's weight is carried, not left to sag the arm.
     if (held_body_ >= 0) data_->xfrc_applied[6 * held_body_ + 2] = -model()->body_mass[held_body_] * model()->opt.gravity[2];
@@ -162,10 +169,20 @@ void SimWorld::driveRegion(const std::string& id, bool open) {
   step(kSettleSeconds);
 }
 
-void SimWorld::setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions) {
+void SimWorld::setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions,
+                               const std::vector<double>& velocities) {
   if (joints.size() != positions.size())
     throw SimError(std::to_string(joints.size()) + " joint names but " + std::to_string(positions.size()) + " positions");
-  for (size_t i = 0; i < joints.size(); ++i) data_->ctrl[requireId(model(), mjOBJ_ACTUATOR, joints[i])] = positions[i];
+  if (!velocities.empty() && velocities.size() != joints.size())
+    throw SimError(std::to_string(joints.size()) + " joint names but " + std::to_string(velocities.size()) + " velocities");
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const int actuator = requireId(model(), mjOBJ_ACTUATOR, joints[i]);
+    data_->ctrl[actuator] = positions[i];
+    if (const int controlled = controlled_of_actuator_[actuator]; controlled >= 0) {
+      ControlledDof& dof = controlled_[controlled];
+      dof.feedforward = velocities.empty() ? 0.0 : model()->dof_damping[dof.dof] * velocities[i];
+    }
+  }
 }
 
 std::string SimWorld::objectBetweenFingers() const {

@@ -47,8 +47,12 @@ class SimWorld {
   // Per pixel of a render, the index of its object in variant().objects, or -1.
   std::vector<int> instanceImage(const CameraImages& images) const;
 
-  // Position targets for named robot joints (each has an actuator of its name).
-  void setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions);
+  // Position targets for named robot joints (each has an actuator of its
+  // name), and the velocities they move at: the controller feeds those
+  // forward against the joints' damping, so that a moving joint does not lag
+  // its target. No velocities: the targets are held at rest.
+  void setJointTargets(const std::vector<std::string>& joints, const std::vector<double>& positions,
+                       const std::vector<double>& velocities = {});
   double jointPosition(const std::string& joint) const;
   // Drives the fingers towards an opening of `width` metres, at a gripper's speed.
   void setFingerOpening(double width);
@@ -76,7 +80,13 @@ class SimWorld {
   std::array<int, 2> finger_actuators_{-1, -1};  // set by the first setFingerOpening
   double finger_goal_ = 0;
   std::vector<int> object_of_geom_;  // index into variant_.objects, -1 for fixtures and the robot
-  std::vector<int> gravity_compensated_dofs_;  // above the torso: head, arm, fingers
+  struct ControlledDof {
+    int dof = -1;
+    bool gravity_compensated = false;  // above the torso: head, arm, fingers
+    double feedforward = 0;            // newtons or newton-metres against the joint's damping
+  };
+  std::vector<ControlledDof> controlled_;  // every actuated joint's
+  std::vector<int> controlled_of_actuator_;
 };
 
 }  // namespace grab_tamp::sim
