@@ -204,7 +204,31 @@ TEST_F(KitchenMotion, AStartOrGoalInCollisionIsNamed) {
   EXPECT_EQ(planner.planArm(Eigen::VectorXd::Zero(7), kinematics.restPosture()).status, PlanStatus::StartInCollision);
 }
 
-TEST_F(KitchenMotion, TheBasePlansInSe2AroundTheCounter) {
+// The yaw joint stops at +-pi. Close to the counter, facing it (yaw 0)
+// touches it and facing away does not: a turn from 2.9 to -2.9 rad cannot
+// go the short way through pi, and what the base follows, the straight
+// segments between the waypoints, must be free.
+TEST_F(KitchenMotion, TheBaseTurnsWithinItsYawJointsRangeAlongACheckedPath) {
+  kinematics.setArm(kinematics.restPosture());
+  kinematics.setBase({0.55, 0.0, 0.0});
+  ASSERT_TRUE(collisions->inCollision());
+  kinematics.setBase({0.55, 0.0, 2.9});
+  collisions->refreshWorld();
+  MotionPlanner planner(kinematics, *collisions, settings.planning);
+  const BasePath path = planner.planBase({0.55, 0.0, -2.9 + 2 * M_PI}, BaseBounds{-2, 2, -2, 2.5});
+  ASSERT_EQ(path.status, PlanStatus::Solved) << path.detail;
+  EXPECT_NEAR(path.waypoints.back().yaw, -2.9, 1e-6);  // the goal's yaw, in the joint's range
+  for (size_t i = 1; i < path.waypoints.size(); ++i) {
+    const BasePose &from = path.waypoints[i - 1], &to = path.waypoints[i];
+    EXPECT_LE(std::abs(to.yaw), M_PI);
+    for (double f = 0; f <= 1.0; f += 0.005) {
+      kinematics.setBase({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y), from.yaw + f * (to.yaw - from.yaw)});
+      EXPECT_FALSE(collisions->inCollision()) << "segment " << i << " at " << f;
+    }
+  }
+}
+
+TEST_F(KitchenMotion, TheBasePlansAroundTheCounter) {
   kinematics.setBase({-0.5, 0.0, 0.0});
   kinematics.setArm(kinematics.restPosture());
   collisions->refreshWorld();

@@ -1,7 +1,6 @@
 #include "grab_tamp/motion/motion_planner.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -11,6 +10,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -69,21 +69,27 @@ MotionPlanner::MotionPlanner(KinematicModel& kinematics, CollisionWorld& collisi
     : kinematics_(kinematics), collisions_(collisions), settings_(std::move(settings)) {}
 
 bool MotionPlanner::denselyFree(const std::vector<Eigen::VectorXd>& path) {
+  return segmentsFree(path, [this](const Eigen::VectorXd& arm) { return collisions_.armInCollision(arm); });
+}
+
+bool MotionPlanner::segmentsFree(const std::vector<Eigen::VectorXd>& path,
+                                 const std::function<bool(const Eigen::VectorXd&)>& inCollision) const {
   for (size_t i = 1; i < path.size(); ++i) {
     const Eigen::VectorXd delta = path[i] - path[i - 1];
     const int steps = std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / settings_.path_check_step)));
     for (int k = 1; k < steps; ++k)
-      if (collisions_.armInCollision(path[i - 1] + delta * (static_cast<double>(k) / steps))) return false;
+      if (inCollision(path[i - 1] + delta * (static_cast<double>(k) / steps))) return false;
   }
   return true;
 }
 
-JointPath MotionPlanner::planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal) {
+template <typename Path, typename PlanOnce, typename Free>
+Path MotionPlanner::refined(PlanOnce planOnce, Free denselyFree) {
   PlanningSettings settings = settings_;
-  JointPath result;
+  Path result;
   double seconds = 0;
   for (int attempt = 0; attempt <= kRefinements; ++attempt, settings.resolution /= 2) {
-    result = planArmOnce(start, goal, settings);
+    result = planOnce(settings);
     seconds += result.planning_seconds;
     if (result.status != PlanStatus::Solved || denselyFree(result.waypoints)) break;
     result.status = PlanStatus::Timeout;
@@ -91,6 +97,11 @@ JointPath MotionPlanner::planArm(const Eigen::VectorXd& start, const Eigen::Vect
   }
   result.planning_seconds = seconds;
   return result;
+}
+
+JointPath MotionPlanner::planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal) {
+  return refined<JointPath>([&](const PlanningSettings& settings) { return planArmOnce(start, goal, settings); },
+                            [this](const std::vector<Eigen::VectorXd>& path) { return denselyFree(path); });
 }
 
 JointPath MotionPlanner::planArmOnce(const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
@@ -134,8 +145,30 @@ JointPath MotionPlanner::planArmOnce(const Eigen::VectorXd& start, const Eigen::
 }
 
 BasePath MotionPlanner::planBase(const BasePose& goal, const BaseBounds& limits) {
-  BasePath result;
   const BasePose start = kinematics_.base();
+  BasePose to = goal;
+  to.yaw = std::remainder(goal.yaw, 2 * M_PI);  // the yaw joint's range
+  const auto baseInCollision = [this](const Eigen::VectorXd& pose) {
+    kinematics_.setBase({pose[0], pose[1], pose[2]});
+    return collisions_.inCollision();
+  };
+  const auto asVectors = [](const std::vector<BasePose>& poses) {
+    std::vector<Eigen::VectorXd> vectors;
+    for (const auto& pose : poses) vectors.push_back(Eigen::Vector3d(pose.x, pose.y, pose.yaw));
+    return vectors;
+  };
+  BasePath result = refined<BasePath>(
+      [&](const PlanningSettings& settings) { return planBaseOnce(start, to, limits, settings); },
+      [&](const std::vector<BasePose>& path) { return segmentsFree(asVectors(path), baseInCollision); });
+  kinematics_.setBase(start);
+  return result;
+}
+
+// In (x, y, yaw) with the yaw joint's limits, not in SE(2): the base turns
+// as the planner checked it, never the other way round through the limit.
+BasePath MotionPlanner::planBaseOnce(const BasePose& start, const BasePose& goal, const BaseBounds& limits,
+                                     const PlanningSettings& settings) {
+  BasePath result;
   auto check = [&](const BasePose& pose) {
     kinematics_.setBase(pose);
     return !collisions_.inCollision();
@@ -143,7 +176,6 @@ BasePath MotionPlanner::planBase(const BasePose& goal, const BaseBounds& limits)
   if (!check(goal)) {
     result.status = PlanStatus::GoalInCollision;
     result.detail = contactText(collisions_);
-    kinematics_.setBase(start);
     return result;
   }
   if (!check(start)) {
@@ -151,31 +183,27 @@ BasePath MotionPlanner::planBase(const BasePose& goal, const BaseBounds& limits)
     result.detail = contactText(collisions_);
     return result;
   }
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds bounds(2);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds bounds(3);
   bounds.setLow(0, limits.min_x);
   bounds.setHigh(0, limits.max_x);
   bounds.setLow(1, limits.min_y);
   bounds.setHigh(1, limits.max_y);
+  bounds.setLow(2, -M_PI);
+  bounds.setHigh(2, M_PI);
   space->setBounds(bounds);
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker([&](const ob::State* state) {
-    const auto* se2 = state->as<ob::SE2StateSpace::StateType>();
-    return check({se2->getX(), se2->getY(), se2->getYaw()});
-  });
-  ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
-  from->setXY(start.x, start.y);
-  from->setYaw(start.yaw);
-  to->setXY(goal.x, goal.y);
-  to->setYaw(goal.yaw);
+  const auto poseOf = [](const ob::State* state) {
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    return BasePose{values[0], values[1], values[2]};
+  };
+  setup.setStateValidityChecker([&](const ob::State* state) { return check(poseOf(state)); });
+  ob::ScopedState<ob::RealVectorStateSpace> from(space), to(space);
+  from[0] = start.x, from[1] = start.y, from[2] = std::clamp(start.yaw, -M_PI, M_PI);
+  to[0] = goal.x, to[1] = goal.y, to[2] = goal.yaw;
   setup.setStartAndGoalStates(from, to);
-  const bool solved = solve(setup, settings_, result);
-  kinematics_.setBase(start);
-  if (!solved) return result;
-  for (const auto* state : setup.getSolutionPath().getStates()) {
-    const auto* se2 = state->as<ob::SE2StateSpace::StateType>();
-    result.waypoints.push_back({se2->getX(), se2->getY(), se2->getYaw()});
-  }
+  if (!solve(setup, settings, result)) return result;
+  for (const auto* state : setup.getSolutionPath().getStates()) result.waypoints.push_back(poseOf(state));
   return result;
 }
 

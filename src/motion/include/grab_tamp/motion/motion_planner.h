@@ -2,8 +2,10 @@
 // Collision-free motion with OMPL: the arm in joint space (the planner named
 // by planning.planner, RRTConnect by default), validity from the FCL
 // collision world at the configured resolution, then shortcutting and
-// smoothing; the base in SE(2) with the arm held as it is.
+// smoothing; the base in (x, y, yaw), within the yaw joint's range, with
+// the arm held as it is.
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +44,8 @@ class MotionPlanner {
   // solution is checked every planning.path_check_step; one that clips an
   // obstacle between the planner's checks is replanned at a finer resolution.
   JointPath planArm(const Eigen::VectorXd& start, const Eigen::VectorXd& goal);
-  // From the mirror's base pose to `goal`, the arm as the mirror has it.
+  // From the mirror's base pose to `goal`, the arm as the mirror has it;
+  // checked densely and refined as planArm's solutions are.
   BasePath planBase(const BasePose& goal, const BaseBounds& bounds);
   // Whether the straight joint-space segments between the waypoints are
   // free, checked every path_check_step.
@@ -50,6 +53,11 @@ class MotionPlanner {
 
  private:
   JointPath planArmOnce(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanningSettings& settings);
+  BasePath planBaseOnce(const BasePose& start, const BasePose& goal, const BaseBounds& bounds, const PlanningSettings& settings);
+  // Plans with planOnce, replanning at a finer resolution while the solution fails denselyFree.
+  template <typename Path, typename PlanOnce, typename Free>
+  Path refined(PlanOnce planOnce, Free denselyFree);
+  bool segmentsFree(const std::vector<Eigen::VectorXd>& path, const std::function<bool(const Eigen::VectorXd&)>& inCollision) const;
 
   KinematicModel& kinematics_;
   CollisionWorld& collisions_;
