@@ -17,7 +17,8 @@ ik:
 
 planning:
   planner: RRTConnect         # RRTConnect | RRT | PRM | KPIECE1 | BKPIECE1 | LBKPIECE1
-  timeout: 1.0                # seconds per motion
+  max_checks: 40000           # validity checks per motion (about 1 s): a search ends at the same point on any machine
+  timeout: 5.0                # seconds per motion, should the checks be slow
   resolution: 0.01            # validity checking while planning, a fraction of the state space's extent
   path_check_step: 0.01       # a solution is then checked every 0.01 rad (7 mm at the hand, under the
                               # margin) and replanned at half the resolution if it clips anything

@@ -148,13 +148,17 @@ Eigen::VectorXd goalBehindAnObstacle(sim::SimWorld& world, const MotionSettings&
   }
 }
 
-TEST_F(ManipulationFailures, NoPathWithinTheTimeLimitIsAPlanningTimeout) {
-  settings.planning.timeout = 1e-4;
-  Manipulator manipulator(world.model(), settings, controller, 3);
+TEST_F(ManipulationFailures, NoPathWithinTheTimeLimitOrTheCheckBudgetIsAPlanningTimeout) {
   Eigen::VectorXd arm(7);
   for (int i = 0; i < 7; ++i) arm[i] = world.jointPosition(settings.robot.arm_joints[i]);
-  const Outcome moved = manipulator.moveArmTo(goalBehindAnObstacle(world, settings, arm));
-  EXPECT_EQ(moved.failure, Failure::PlanningTimeout) << moved.detail;
+  const Eigen::VectorXd goal = goalBehindAnObstacle(world, settings, arm);
+  for (const auto& [timeout, max_checks] : {std::pair{1e-4, 0L}, std::pair{60.0, 20L}}) {
+    settings.planning.timeout = timeout;
+    settings.planning.max_checks = max_checks;
+    Manipulator manipulator(world.model(), settings, controller, 3);
+    const Outcome moved = manipulator.moveArmTo(goal);
+    EXPECT_EQ(moved.failure, Failure::PlanningTimeout) << "timeout " << timeout << " s, " << max_checks << " checks: " << moved.detail;
+  }
 }
 
 }  // namespace

@@ -45,8 +45,19 @@ bool solve(og::SimpleSetup& setup, const PlanningSettings& settings, Path& resul
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   setup.setPlanner(makePlanner(settings.planner, setup.getSpaceInformation()));
   setup.getSpaceInformation()->setStateValidityCheckingResolution(settings.resolution);
+  const ob::StateValidityCheckerPtr checker = setup.getStateValidityChecker();
+  long checks = 0;
+  setup.setStateValidityChecker([&checks, checker](const ob::State* state) {
+    ++checks;
+    return checker->isValid(state);
+  });
+  ob::PlannerTerminationCondition done = ob::timedPlannerTerminationCondition(settings.timeout);
+  if (settings.max_checks > 0)
+    done = ob::plannerOrTerminationCondition(done, ob::PlannerTerminationCondition([&checks, &settings] {
+                                               return checks >= settings.max_checks;
+                                             }));
   const auto started = std::chrono::steady_clock::now();
-  const ob::PlannerStatus status = setup.solve(settings.timeout);
+  const ob::PlannerStatus status = setup.solve(done);
   if (status == ob::PlannerStatus::EXACT_SOLUTION && settings.simplify) setup.simplifySolution();
   result.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.status = status == ob::PlannerStatus::EXACT_SOLUTION ? PlanStatus::Solved : PlanStatus::Timeout;

@@ -54,13 +54,14 @@ MotionSettings MotionSettings::fromDocument(const core::Json& document, const st
                 s.ik.restarts = static_cast<int>(numberInRange(r, "restarts", 0, 1000));
                 s.ik.posture_weight = numberInRange(r, "posture_weight", 0, 1);
               });
-  readSection(root, "planning", {"planner", "timeout", "resolution", "path_check_step", "simplify", "collision_margin"},
+  readSection(root, "planning", {"planner", "timeout", "max_checks", "resolution", "path_check_step", "simplify", "collision_margin"},
               [&](const FieldReader& r) {
     s.planning.planner = r.requiredString("planner");
     const auto& known = knownPlanners();
     if (std::find(known.begin(), known.end(), s.planning.planner) == known.end())
       diagnostics.add("planning.planner", "unknown planner '" + s.planning.planner + "' (expected " + core::joined(known) + ")");
     s.planning.timeout = numberInRange(r, "timeout", 1e-3, 600);
+    s.planning.max_checks = static_cast<long>(numberInRange(r, "max_checks", 0, 1e9));
     s.planning.resolution = numberInRange(r, "resolution", 1e-4, 0.5);
     s.planning.path_check_step = numberInRange(r, "path_check_step", 1e-4, 0.5);
     s.planning.simplify = r.optionalBool("simplify", true);

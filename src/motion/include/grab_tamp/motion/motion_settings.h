@@ -25,6 +25,9 @@ struct IkSettings {
 struct PlanningSettings {
   std::string planner = "RRTConnect";
   double timeout = 1.0, resolution = 0.01;
+  // Validity checks one motion may spend; 0: none. Unlike the timeout, it
+  // ends a search at the same point however loaded the machine is.
+  long max_checks = 0;
   double path_check_step = 0.01;  // radians of the fastest joint between checks of a solution
   bool simplify = true;
   double collision_margin = 0.005;
