@@ -270,7 +270,7 @@ class Coordinator {
                       executing_step_ = static_cast<int>(feedback->step);
                       publish(State::Execute, "step " + std::to_string(feedback->step + 1) + " (" + feedback->action + "): " + feedback->phase);
                     });
-    if (!client.waitForResult(ros::Duration(settings_.execution_timeout))) {
+    if (!finishedWithin(client, settings_.execution_timeout)) {
       client.cancelGoal();
       throw NodeError("motion_executor: the plan did not finish within " + std::to_string(settings_.execution_timeout) + " s");
     }
@@ -281,6 +281,17 @@ class Coordinator {
       finish("EXECUTION_FAILURE", "step " + std::to_string(result->failed_step + 1) + " (" +
                                       plan_.steps.at(std::min<size_t>(result->failed_step, plan_.steps.size() - 1)).action + "): " + result->reason);
     return State::Done;
+  }
+
+  // actionlib's waits count ROS time, which is the simulator's clock here:
+  // a stalled simulator would never time out. This waits in wall seconds.
+  static bool finishedWithin(ExecuteClient& client, double seconds) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!client.getState().isDone()) {
+      if (ros::WallTime::now() > deadline || !ros::ok()) return false;
+      ros::WallDuration(0.05).sleep();
+    }
+    return true;
   }
 
   // E2E: the evaluator's goal checker on the simulator (never used to decide).
