@@ -133,6 +133,24 @@ TEST_F(ManipulationFailures, AGoalInsideTheCounterIsACollision) {
   EXPECT_NE(moved.detail.find("goal in collision"), std::string::npos) << moved.detail;
 }
 
+// Facing the counter 53 cm from it, the tucked hand is within the margin of
+// its top: the base goes to the free pose next to the goal instead.
+TEST_F(ManipulationFailures, ABaseGoalWithinTheMarginOfTheCounterEndsNextToIt) {
+  const BasePose goal{0.53, 0.0, 0.0};
+  KinematicModel kinematics(world.model(), settings.robot);
+  kinematics.setWorldState(world.data()->qpos);
+  CollisionWorld collisions(kinematics, settings.planning.collision_margin);
+  kinematics.setBase(goal);
+  collisions.refreshWorld();
+  ASSERT_TRUE(collisions.armInCollision(kinematics.restPosture()));
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  const Outcome driven = manipulator.driveBase(goal);
+  ASSERT_TRUE(driven) << toString(driven.failure) << ": " << driven.detail;
+  const double off = std::hypot(world.jointPosition("base_x") - goal.x, world.jointPosition("base_y") - goal.y);
+  EXPECT_GT(off, 0.01);
+  EXPECT_LT(off, 0.07);
+}
+
 // A free arm configuration the straight joint-space line from `from` cannot reach.
 Eigen::VectorXd goalBehindAnObstacle(sim::SimWorld& world, const MotionSettings& settings, const Eigen::VectorXd& from) {
   KinematicModel kinematics(world.model(), settings.robot);

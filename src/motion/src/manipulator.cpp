@@ -31,7 +31,9 @@ constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest postu
 // Where the hand of a driving robot holds what it carries, in the base's
 // frame, the first that is free: drawn in high, or further out where a wide
 // object or the hand's turn would touch the head; never so low that what
-// hangs from the hand meets a counter.
+// hangs from the hand meets a counter. Last, straight up from where the
+// hand lifted it: a spoon picked across the robot's heading may have no
+// arm configuration that holds it ahead.
 const Eigen::Vector3d kCarriedHands[] = {{0.35, 0.0, 1.15}, {0.45, 0.0, 1.15}, {0.55, 0.0, 1.15}, {0.65, 0.0, 1.15},
                                          {0.45, 0.0, 1.25}, {0.55, 0.0, 1.25}, {0.65, 0.0, 1.25}};
 // Close to a counter the rest posture's hand (0.94 m) is in it: the base
@@ -198,20 +200,26 @@ Outcome Manipulator::tuckArm() {
   const BasePose base = kinematics_->base();
   const bool tuck_fits_here = tuckFits(base, tuck);
   kinematics_->setArm(arm);
-  if (!tuck_fits_here) {
-    for (const double back : kBackOffs) {
-      const BasePose behind = ahead(base, -back);
-      const bool tuck_fits = tuckFits(behind, tuck);
-      kinematics_->setBase(base);
-      kinematics_->setArm(arm);
-      if (!tuck_fits) continue;
-      const BasePath path = planner_->planBase(behind, BaseBounds{});
-      if (path.status != PlanStatus::Solved) continue;
-      followBasePath(path.waypoints);
-      break;
-    }
-  }
+  if (!tuck_fits_here) backOff([&](const BasePose& behind) { return tuckFits(behind, tuck); });
   return moveArmTo(tuck);
+}
+
+bool Manipulator::backOff(const std::function<bool(const BasePose&)>& fits) {
+  const BasePose base = kinematics_->base();
+  const Eigen::VectorXd arm = kinematics_->arm();
+  for (const double back : kBackOffs) {
+    const BasePose behind = ahead(base, -back);
+    const bool fits_behind = fits(behind);
+    kinematics_->setBase(base);
+    kinematics_->setArm(arm);
+    if (!fits_behind) continue;
+    const BasePath path = planner_->planBase(behind, BaseBounds{});
+    if (path.status != PlanStatus::Solved) continue;
+    followBasePath(path.waypoints);
+    sync();
+    return true;
+  }
+  return false;
 }
 
 // Free where the robot stands if it can be, else free of the robot itself:
@@ -221,10 +229,14 @@ void Manipulator::chooseCarryPosture() {
   const BasePose base = kinematics_->base();
   const Eigen::VectorXd arm = kinematics_->arm();
   Eigen::Isometry3d carried = kinematics_->handPose(arm);
+  std::vector<Eigen::Vector3d> hands;
+  for (const Eigen::Vector3d& hand : kCarriedHands)
+    hands.push_back(Eigen::Vector3d(base.x, base.y, 0) + Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * hand);
+  hands.emplace_back(carried.translation().x(), carried.translation().y(), kCarriedHands[0].z());  // straight up from here
   std::optional<Eigen::VectorXd> touching_the_world;
   carry_posture_.reset();
-  for (const Eigen::Vector3d& hand : kCarriedHands) {
-    carried.translation() = Eigen::Vector3d(base.x, base.y, 0) + Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * hand;
+  for (const Eigen::Vector3d& hand : hands) {
+    carried.translation() = hand;
     if ((carry_posture_ = freeIk(carried, arm))) break;
     if (touching_the_world) continue;
     const auto q = kinematics_->solveIk(carried, arm, settings_.ik, rng_);
@@ -250,6 +262,9 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
       path = planner_->planBase(goal, BaseBounds{});
     }
   }
+  // Boxed in where it stands, a hand over an open drawer's side: straight back first.
+  if (path.status == PlanStatus::Timeout && backOff([](const BasePose&) { return true; }))
+    path = planner_->planBase(goal, BaseBounds{});
   if (path.status == PlanStatus::GoalInCollision) {
     // The tuck ends a little off its posture, which may touch at the goal
     // what the posture did not: the nearest free pose next to it will do.
@@ -276,6 +291,7 @@ void Manipulator::followBasePath(const std::vector<BasePose>& poses) {
 
 std::optional<BasePose> Manipulator::freeBaseNear(const BasePose& base) {
   const Eigen::VectorXd arm = kinematics_->arm();
+  const BasePose mirrored = kinematics_->base();
   std::optional<BasePose> found;
   for (double radius = kNudge; radius <= 3 * kNudge + 1e-9 && !found; radius += kNudge)
     for (int k = 0; k < 8 && !found; ++k) {
@@ -283,7 +299,7 @@ std::optional<BasePose> Manipulator::freeBaseNear(const BasePose& base) {
       kinematics_->setBase(nudged);
       if (!collisions_->armInCollision(arm)) found = nudged;
     }
-  kinematics_->setBase(base);
+  kinematics_->setBase(mirrored);
   kinematics_->setArm(arm);
   return found;
 }
@@ -312,6 +328,12 @@ void Manipulator::escapeCollision() {
   sync();
   const Eigen::VectorXd start = withinLimits(kinematics_->arm());
   if (!collisions_->armInCollision(start)) return;
+  // The base stopped within the margin of something (an open drawer's
+  // front at the torso): it edges out, arm and all.
+  if (const auto free = freeBaseNear(kinematics_->base())) {
+    followBasePath({kinematics_->base(), *free});
+    return;
+  }
   // Within the margin of something (a rim just let go of, a cabinet
   // overhead): out of it, up, down or back towards the base.
   const BasePose base = kinematics_->base();

@@ -134,6 +134,9 @@ class Manipulator {
   IkSettings continuousIk() const;
   void followBasePath(const std::vector<BasePose>& poses);
   std::optional<BasePose> freeBaseNear(const BasePose& base);
+  // Drives straight back to the first of kBackOffs where `fits` holds and
+  // the base can go; whether it moved.
+  bool backOff(const std::function<bool(const BasePose&)>& fits);
   void chooseCarryPosture();
   bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
