@@ -24,7 +24,6 @@ constexpr int kSupportIterations = 200;
 constexpr size_t kMinCavityPoints = 5;
 constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
 constexpr double kUnseenFloorStddev = 0.3;  // relative, of a depth whose floor no camera saw
-constexpr double kMaxHiddenFoot = 0.03;  // lowest points this far above the surface are still standing on it
 
 using core::Quantity;
 

@@ -13,7 +13,6 @@ namespace grab_tamp::perception {
 namespace {
 
 constexpr double kStandingTolerance = 0.03;  // an object's bottom this close to a top stands on it
-constexpr double kMaxHiddenFoot = 0.03;      // lowest points this far above a surface still stand on it
 
 // One object's detections so far: clouds from each view, merged.
 struct MergedObject {

@@ -16,6 +16,9 @@
 
 namespace grab_tamp::perception {
 
+// Lowest points this far above a surface still stand on it: the view hides the foot.
+inline constexpr double kMaxHiddenFoot = 0.03;
+
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 // The pixels of `box` (within the image) where `mask` (CV_8UC1 of the box's
