@@ -32,10 +32,13 @@ constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest postu
 // frame, the first that is free: drawn in high, or further out where a wide
 // object or the hand's turn would touch the head; never so low that what
 // hangs from the hand meets a counter. Last, straight up from where the
-// hand lifted it: a spoon picked across the robot's heading may have no
-// arm configuration that holds it ahead.
+// hand lifted it.
 const Eigen::Vector3d kCarriedHands[] = {{0.35, 0.0, 1.15}, {0.45, 0.0, 1.15}, {0.55, 0.0, 1.15}, {0.65, 0.0, 1.15},
                                          {0.45, 0.0, 1.25}, {0.55, 0.0, 1.25}, {0.65, 0.0, 1.25}};
+// A stick (a spoon, a stirrer) is also carried turned about the vertical by
+// these: one picked from a drawer across the robot's heading may have no arm
+// configuration that holds it ahead unturned. A vessel is carried as picked.
+const double kStickTurns[] = {0.0, M_PI / 2, -M_PI / 2, M_PI};
 // Close to a counter the rest posture's hand (0.94 m) is in it: the base
 // first backs off by one of these (metres) to tuck the arm. A tuck that
 // would touch something were the base this much further forward counts as
@@ -200,8 +203,18 @@ Outcome Manipulator::tuckArm() {
   const BasePose base = kinematics_->base();
   const bool tuck_fits_here = tuckFits(base, tuck);
   kinematics_->setArm(arm);
-  if (!tuck_fits_here) backOff([&](const BasePose& behind) { return tuckFits(behind, tuck); });
+  const auto fits = [&](const BasePose& behind) { return tuckFits(behind, tuck); };
+  // A hand down at a drawer cannot back out with the base: up out of it first.
+  if (!tuck_fits_here && !backOff(fits) && raiseHand()) backOff(fits);
   return moveArmTo(tuck);
+}
+
+bool Manipulator::raiseHand() {
+  sync();
+  Eigen::Isometry3d raised = kinematics_->handPose(kinematics_->arm());
+  if (raised.translation().z() >= kCarriedHands[0].z()) return false;
+  raised.translation().z() = kCarriedHands[0].z();
+  return static_cast<bool>(moveArmToPose(raised));
 }
 
 bool Manipulator::backOff(const std::function<bool(const BasePose&)>& fits) {
@@ -235,13 +248,17 @@ void Manipulator::chooseCarryPosture() {
   hands.emplace_back(carried.translation().x(), carried.translation().y(), kCarriedHands[0].z());  // straight up from here
   std::optional<Eigen::VectorXd> touching_the_world;
   carry_posture_.reset();
-  for (const Eigen::Vector3d& hand : hands) {
-    carried.translation() = hand;
-    if ((carry_posture_ = freeIk(carried, arm))) break;
-    if (touching_the_world) continue;
-    const auto q = kinematics_->solveIk(carried, arm, settings_.ik, rng_);
-    if (q && !collisions_->armTouchesItself(*q)) touching_the_world = q;
-  }
+  const Eigen::Matrix3d lifted = carried.linear();
+  const size_t turns = isElongated(held_evidence_) ? std::size(kStickTurns) : 1;
+  for (size_t turn = 0; turn < turns && !carry_posture_; ++turn)
+    for (const Eigen::Vector3d& hand : hands) {
+      carried.linear() = Eigen::AngleAxisd(kStickTurns[turn], Eigen::Vector3d::UnitZ()) * lifted;
+      carried.translation() = hand;
+      if ((carry_posture_ = freeIk(carried, arm))) break;
+      if (touching_the_world) continue;
+      const auto q = kinematics_->solveIk(carried, arm, settings_.ik, rng_);
+      if (q && !collisions_->armTouchesItself(*q)) touching_the_world = q;
+    }
   if (!carry_posture_) carry_posture_ = touching_the_world;
   kinematics_->setArm(arm);
 }
@@ -494,7 +511,12 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
       continue;
     }
     collisions_->ignoreObjectsIn(centre, half);
-    if (Outcome in = moveHandStraight(grasp.hand); !in) return in;
+    if (Outcome in = moveHandStraight(grasp.hand); !in) {  // nothing moved: the next grasp is tried from here
+      collisions_->stopIgnoring();
+      if (in.failure != Failure::IkFailure) return in;
+      last = in;
+      continue;
+    }
     phase("grasp");
     held_ = controller_.close(std::max(0.0, grasp.width - kSqueeze));
     if (held_.empty()) {
@@ -512,8 +534,15 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     hand_in_object_ = heldPoseAtGrasp().inverse() * grasp.hand;
     phase("lift");
     const Outcome up = moveHandStraight(lifted);
-    if (up) chooseCarryPosture();
-    return up;
+    if (up) {
+      chooseCarryPosture();
+      return up;
+    }
+    // Beyond the arm's reach on the way up (moveHandStraight moves only
+    // once every step is solved): let go, back out, try the next grasp.
+    if (up.failure != Failure::IkFailure) return up;
+    if (!release((grasp.pregrasp.translation() - grasp.hand.translation()).norm())) return up;
+    last = up;
   }
   return last;
 }
@@ -577,7 +606,9 @@ Outcome Manipulator::release(double distance) {
   Eigen::Isometry3d back = kinematics_->handPose(kinematics_->arm());
   back.translation() -= distance * back.linear().col(0);
   phase("retreat");
-  return moveHandStraight(back);
+  // Where the straight way back leaves the arm's reach, around it.
+  const Outcome retreated = moveHandStraight(back);
+  return retreated || retreated.failure != Failure::IkFailure ? retreated : moveArmToPose(back);
 }
 
 Outcome Manipulator::carry(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& also_reachable) {

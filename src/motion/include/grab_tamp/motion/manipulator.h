@@ -137,6 +137,8 @@ class Manipulator {
   // Drives straight back to the first of kBackOffs where `fits` holds and
   // the base can go; whether it moved.
   bool backOff(const std::function<bool(const BasePose&)>& fits);
+  // Moves the hand, turned as it is, up to the carrying height; whether it went.
+  bool raiseHand();
   void chooseCarryPosture();
   bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
