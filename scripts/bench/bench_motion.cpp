@@ -71,8 +71,8 @@ int main() {
   for (int i = 0; i < kChecks; ++i) collisions.armInCollision(kinematics.restPosture());
   const double check_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - check_start).count() / kChecks;
-  std::printf("\nArm planning in the Kitchen (k01, base at the counter), planner %s, timeout %.1f s, seed 2026\n\n",
-              settings.planning.planner.c_str(), settings.planning.timeout);
+  std::printf("\nArm planning in the Kitchen (k01, base at the counter), planner %s, at most %ld checks or %.1f s, seed 2026\n\n",
+              settings.planning.planner.c_str(), settings.planning.max_checks, settings.planning.timeout);
   std::printf("| measure | value |\n|---|---|\n");
   std::printf("| targets (reachable: IK found a free configuration) | %d of %d sampled |\n", kTargets, sampled);
   std::printf("| success | %d / %d (%.0f%%) |\n", solved, kTargets, 100.0 * solved / kTargets);
