@@ -250,15 +250,16 @@ void Manipulator::chooseCarryPosture() {
   carry_posture_.reset();
   const Eigen::Matrix3d lifted = carried.linear();
   const size_t turns = isElongated(held_evidence_) ? std::size(kStickTurns) : 1;
-  for (size_t turn = 0; turn < turns && !carry_posture_; ++turn)
+  for (size_t turn = 0; turn < turns && !carry_posture_; ++turn) {
+    carried.linear() = Eigen::AngleAxisd(kStickTurns[turn], Eigen::Vector3d::UnitZ()) * lifted;
     for (const Eigen::Vector3d& hand : hands) {
-      carried.linear() = Eigen::AngleAxisd(kStickTurns[turn], Eigen::Vector3d::UnitZ()) * lifted;
       carried.translation() = hand;
       if ((carry_posture_ = freeIk(carried, arm))) break;
       if (touching_the_world) continue;
       const auto q = kinematics_->solveIk(carried, arm, settings_.ik, rng_);
       if (q && !collisions_->armTouchesItself(*q)) touching_the_world = q;
     }
+  }
   if (!carry_posture_) carry_posture_ = touching_the_world;
   kinematics_->setArm(arm);
 }
@@ -270,15 +271,8 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
   const Outcome tucked = tuckArm();
   if (!tucked) return tucked;
   BasePath path = planner_->planBase(goal, BaseBounds{});
-  if (path.status == PlanStatus::StartInCollision) {
-    // Stopped within the margin of a fixture: edge out to the nearest free pose first.
-    const auto free = freeBaseNear(kinematics_->base());
-    if (free) {
-      followBasePath({kinematics_->base(), *free});
-      sync();
-      path = planner_->planBase(goal, BaseBounds{});
-    }
-  }
+  // Stopped within the margin of a fixture: edge out to the nearest free pose first.
+  if (path.status == PlanStatus::StartInCollision && edgeBaseOut()) path = planner_->planBase(goal, BaseBounds{});
   // Boxed in where it stands, a hand over an open drawer's side: straight back first.
   if (path.status == PlanStatus::Timeout && backOff([](const BasePose&) { return true; }))
     path = planner_->planBase(goal, BaseBounds{});
@@ -294,9 +288,16 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
   // Stopped a little off its goal, within the margin of a fixture: every
   // arm motion from here would start in collision.
   sync();
-  if (collisions_->inCollision())
-    if (const auto free = freeBaseNear(kinematics_->base())) followBasePath({kinematics_->base(), *free});
+  if (collisions_->inCollision()) edgeBaseOut();
   return {};
+}
+
+bool Manipulator::edgeBaseOut() {
+  const auto free = freeBaseNear(kinematics_->base());
+  if (!free) return false;
+  followBasePath({kinematics_->base(), *free});
+  sync();
+  return true;
 }
 
 void Manipulator::followBasePath(const std::vector<BasePose>& poses) {
@@ -347,10 +348,7 @@ void Manipulator::escapeCollision() {
   if (!collisions_->armInCollision(start)) return;
   // The base stopped within the margin of something (an open drawer's
   // front at the torso): it edges out, arm and all.
-  if (const auto free = freeBaseNear(kinematics_->base())) {
-    followBasePath({kinematics_->base(), *free});
-    return;
-  }
+  if (edgeBaseOut()) return;
   // Within the margin of something (a rim just let go of, a cabinet
   // overhead): out of it, up, down or back towards the base.
   const BasePose base = kinematics_->base();

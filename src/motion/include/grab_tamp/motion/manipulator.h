@@ -134,6 +134,8 @@ class Manipulator {
   IkSettings continuousIk() const;
   void followBasePath(const std::vector<BasePose>& poses);
   std::optional<BasePose> freeBaseNear(const BasePose& base);
+  // Moves the base to freeBaseNear its pose; whether there was one.
+  bool edgeBaseOut();
   // Drives straight back to the first of kBackOffs where `fits` holds and
   // the base can go; whether it moved.
   bool backOff(const std::function<bool(const BasePose&)>& fits);
