@@ -3,11 +3,15 @@
 // perception of the rendered views, grounding, the A* plan, then every step
 // by its motion primitive on the simulator, stepped as fast as it goes.
 // Prints each step's outcome and times, the real-time factor (simulated
-// over wall seconds of execution) and the goals the evaluator finds true.
+// over wall seconds of execution) and the goals the evaluator finds true;
+// each phase's progress line names the objects that moved without the hand.
 // --seed N seeds the motions (OMPL and the standing-pose sampler); the
 // scene and its perception stay the same.
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "grab_tamp/core/grounding_pipeline.h"
@@ -41,6 +45,37 @@ std::vector<planning::PlanStep> planFor(const core::ObservedGraph& graph) {
   return planning::withOriginalNames(outcome.plan, problem);
 }
 
+// Which objects the hand does not hold moved since the last call, and how
+// far: what a motion knocked over on its way.
+class DisturbanceLog {
+ public:
+  DisturbanceLog(const sim::SimWorld& world, const sim::ProcessModel& process) : world_(world), process_(process) {
+    sinceLastCall();
+  }
+
+  std::string sinceLastCall() {
+    std::string moved;
+    for (const auto& object : world_.variant().objects) {
+      const double* now = world_.data()->xpos + 3 * sim::requireId(world_.model(), mjOBJ_BODY, object.id);
+      auto& last = last_[object.id];
+      const double distance = std::hypot(now[0] - last[0], now[1] - last[1], now[2] - last[2]);
+      if (distance > kNoticed && !process_.state(object.id).held) {
+        char line[64];
+        std::snprintf(line, sizeof line, " %s %.1f cm", object.id.c_str(), 100 * distance);
+        moved += line;
+      }
+      last = {now[0], now[1], now[2]};
+    }
+    return moved.empty() ? "" : " (moved:" + moved + ")";
+  }
+
+ private:
+  static constexpr double kNoticed = 0.005;
+  const sim::SimWorld& world_;
+  const sim::ProcessModel& process_;
+  std::map<std::string, std::array<double, 3>> last_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,7 +96,10 @@ int main(int argc, char** argv) {
   const auto primitives = motion::PrimitiveSettings::load(GRAB_TAMP_CONFIG_DIR "/primitives.yaml");
   motion::Manipulator manipulator(world.model(), motion::MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, seed);
   motion::ActionExecutor executor(manipulator, scene.belief, primitives, "kitchen");
-  manipulator.onPhase([&](const std::string& phase) { std::fprintf(stderr, "  %.1f s: %s\n", world.data()->time, phase.c_str()); });
+  DisturbanceLog disturbances(world, process);
+  manipulator.onPhase([&](const std::string& phase) {
+    std::fprintf(stderr, "  %.1f s: %s%s\n", world.data()->time, phase.c_str(), disturbances.sinceLastCall().c_str());
+  });
 
   std::printf("| step | action | outcome | simulated s | wall s |\n|---|---|---|---|---|\n");
   double simulated = 0, wall = 0;

@@ -154,7 +154,11 @@ TEST_F(KitchenProcess, TheGoalCheckerCreditsOnlyWhatWasEarnedAndWhereItIs) {
   EXPECT_EQ(satisfied(), (std::vector<bool>{true, false, false, false}));
   pourInto("soup_pot_1", "bowl_small");
   placeAt(world, "bowl_small", siteOf(world, "place_2"), 0, 0);
-  EXPECT_EQ(satisfied()[3], false);  // no utensil in it yet
+  const std::string missing_spoon = checkGoals(world, process, 1.0)[3].detail;
+  EXPECT_NE(missing_spoon.find("bowl_small has no fitting utensil in it"), std::string::npos) << missing_spoon;
+  EXPECT_NE(missing_spoon.find("bowl_wide is not in place_2"), std::string::npos) << missing_spoon;
+  const std::string mug_elsewhere = checkGoals(world, process, 1.0)[1].detail;
+  EXPECT_NE(mug_elsewhere.find("mug_b is not in place_2 (it is at "), std::string::npos) << mug_elsewhere;
   const ObjectSpec& bowl = *world.variant().findObject("bowl_small");
   const mjtNum spoon_at[3] = {siteOf(world, "place_2")[0], siteOf(world, "place_2")[1],
                               siteOf(world, "place_2")[2] + 0.01 + bowl.size.at("height") - bowl.size.at("depth") + 0.08};

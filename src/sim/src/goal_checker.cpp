@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace grab_tamp::sim {
 namespace {
@@ -15,14 +16,20 @@ const double* positionOf(const SimWorld& world, const std::string& object) {
   return world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, object);
 }
 
-bool restsIn(const SimWorld& world, const ObjectSpec& object, const std::string& region_id) {
+// Why `object` does not rest in the region ("" when it does).
+std::string whyNotResting(const SimWorld& world, const ObjectSpec& object, const std::string& region_id) {
   const RegionSpec* region = world.domain().findRegion(region_id);
-  if (!region) return false;
+  if (!region) return "there is no region " + region_id;
   const double* site = world.data()->site_xpos + 3 * requireId(world.model(), mjOBJ_SITE, region->site);
   const double* p = positionOf(world, object.id);
   const double* velocity = world.data()->cvel + 6 * requireId(world.model(), mjOBJ_BODY, object.id);  // angular, linear
-  const bool stable = mju_norm3(velocity + 3) < kStableSpeed && mju_norm3(velocity) < kStableSpin;
-  return stable && region->volumeAt(site).contains({p[0], p[1], p[2]}, 0.03);
+  if (!region->volumeAt(site).contains({p[0], p[1], p[2]}, 0.03)) {
+    char where[64];
+    std::snprintf(where, sizeof where, " (it is at %.3f %.3f %.3f)", p[0], p[1], p[2]);
+    return "is not in " + region_id + where;
+  }
+  if (mju_norm3(velocity + 3) >= kStableSpeed || mju_norm3(velocity) >= kStableSpin) return "is still moving in " + region_id;
+  return "";
 }
 
 double planar(const double* a, const double* b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
@@ -52,38 +59,47 @@ class Checker {
     if (goal.contains("fastened_at")) return fastened(goal, result);
     const Json holds = goal.value("holds", Json::object());
     const auto categories = holds.value("category", std::vector<std::string>{});
+    std::vector<std::string> misses;
     for (const auto& object : world_.variant().objects) {
       if (std::find(categories.begin(), categories.end(), object.category) == categories.end()) continue;
-      if (process_.state(object.id).held || !placed(goal, object) || !earned(holds, object)) continue;
-      result.satisfied = true;
-      result.detail = object.id + " satisfies it";
-      return result;
+      std::string why = process_.state(object.id).held ? "is held" : whyNotPlaced(goal, object);
+      if (why.empty()) why = whyNotEarned(holds, object);
+      if (why.empty()) {
+        result.satisfied = true;
+        result.detail = object.id + " satisfies it";
+        return result;
+      }
+      misses.push_back(object.id + " " + why);
     }
     if (!goal.contains("at") && !goal.contains("near_seat") && !goal.contains("reachable_from") && !goal.contains("on"))
       throw core::InputError({world_.variant().source + ": " + core::indexPath("goals", index) + ": unknown goal form " + goal.dump()});
     result.detail = "no object of " + Json(categories).dump() + " satisfies it";
+    for (size_t i = 0; i < misses.size(); ++i) result.detail += (i ? "; " : ": ") + misses[i];
     return result;
   }
 
  private:
-  bool placed(const Json& goal, const ObjectSpec& object) const {
-    if (goal.contains("at")) return restsIn(world_, object, goal["at"]);
-    if (goal.contains("on")) return restsIn(world_, object, goal["on"]);
+  std::string whyNotPlaced(const Json& goal, const ObjectSpec& object) const {
+    if (goal.contains("at")) return whyNotResting(world_, object, goal["at"]);
+    if (goal.contains("on")) return whyNotResting(world_, object, goal["on"]);
     std::vector<std::string> seats = goal.contains("near_seat") ? std::vector<std::string>{goal["near_seat"]}
                                                                 : goal["reachable_from"].get<std::vector<std::string>>();
     const double* p = positionOf(world_, object.id);
-    return p[2] > 0.3 && std::all_of(seats.begin(), seats.end(), [&](const std::string& seat) {
-             return planar(p, positionOf(world_, seat)) <= seat_reach_;
-           });
+    if (p[2] <= 0.3) return "is on the floor";
+    for (const auto& seat : seats)
+      if (planar(p, positionOf(world_, seat)) > seat_reach_) return "is out of reach of " + seat;
+    return "";
   }
 
-  bool earned(const Json& holds, const ObjectSpec& object) const {
+  std::string whyNotEarned(const Json& holds, const ObjectSpec& object) const {
     const ObjectState& state = process_.state(object.id);
     for (const auto& substance : holds.value("contains", std::vector<std::string>{}))
-      if (!state.contents.count(substance)) return false;
-    if (holds.value("stirred", false) && !state.stirred) return false;
-    if (holds.value("used", false) && !state.used) return false;
-    return !holds.value("utensil_that_fits", false) || !fittingUtensil(world_, object).empty();
+      if (!state.contents.count(substance)) return "holds no " + substance;
+    if (holds.value("stirred", false) && !state.stirred) return "is not stirred";
+    if (holds.value("used", false) && !state.used) return "is not used";
+    if (holds.value("utensil_that_fits", false) && fittingUtensil(world_, object).empty())
+      return "has no fitting utensil in it";
+    return "";
   }
 
   GoalResult fastened(const Json&, GoalResult result) const {
