@@ -45,26 +45,27 @@ std::vector<planning::PlanStep> planFor(const core::ObservedGraph& graph) {
   return planning::withOriginalNames(outcome.plan, problem);
 }
 
-// Which objects the hand does not hold moved since the last call, and how
-// far: what a motion knocked over on its way.
+// Which objects the hand does not hold moved since they were last let go
+// of or reported, and how far: what a motion knocked on its way.
 class DisturbanceLog {
  public:
   DisturbanceLog(const sim::SimWorld& world, const sim::ProcessModel& process) : world_(world), process_(process) {
-    sinceLastCall();
+    noticedMoves();
   }
 
-  std::string sinceLastCall() {
+  std::string noticedMoves() {
     std::string moved;
     for (const auto& object : world_.variant().objects) {
       const double* now = world_.data()->xpos + 3 * sim::requireId(world_.model(), mjOBJ_BODY, object.id);
       auto& last = last_[object.id];
       const double distance = std::hypot(now[0] - last[0], now[1] - last[1], now[2] - last[2]);
-      if (distance > kNoticed && !process_.state(object.id).held) {
+      const bool held = process_.state(object.id).held;
+      if (distance > kNoticed && !held) {
         char line[64];
         std::snprintf(line, sizeof line, " %s %.1f cm", object.id.c_str(), 100 * distance);
         moved += line;
       }
-      last = {now[0], now[1], now[2]};
+      if (held || distance > kNoticed) last = {now[0], now[1], now[2]};  // small moves add up until noticed
     }
     return moved.empty() ? "" : " (moved:" + moved + ")";
   }
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
   motion::ActionExecutor executor(manipulator, scene.belief, primitives, "kitchen");
   DisturbanceLog disturbances(world, process);
   manipulator.onPhase([&](const std::string& phase) {
-    std::fprintf(stderr, "  %.1f s: %s%s\n", world.data()->time, phase.c_str(), disturbances.sinceLastCall().c_str());
+    std::fprintf(stderr, "  %.1f s: %s%s\n", world.data()->time, phase.c_str(), disturbances.noticedMoves().c_str());
   });
 
   std::printf("| step | action | outcome | simulated s | wall s |\n|---|---|---|---|---|\n");
