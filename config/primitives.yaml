@@ -8,6 +8,7 @@ motion:
   stir_strokes: 2         # strokes to the inner floor
   stir_above_floor: 0.004 # a stroke stops this close to the floor perception measured
   hover: 0.05             # a free end waits this far above a rim before it goes in
+  insert_depth: 0.03      # an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
   fasten_turn: 1.5        # radians the wrist turns a tool on a screw head
 
 domains:

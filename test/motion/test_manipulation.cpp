@@ -151,6 +151,31 @@ TEST_F(ManipulationFailures, ABaseGoalWithinTheMarginOfTheCounterEndsNextToIt) {
   EXPECT_LT(off, 0.07);
 }
 
+// A hand pointing down over the counter, sent straight down into it: the
+// wrist would follow the fingers in. Checked, nothing moves; until blocked,
+// the hand stops while the wrist is still clear of the top.
+TEST_F(ManipulationFailures, AStraightMotionThatWouldBringAnArmLinkIntoTheCounterIsACollision) {
+  Manipulator manipulator(world.model(), settings, controller, 3);
+  ASSERT_TRUE(manipulator.driveBase({0.45, -0.3, 0.0}));
+  Eigen::Isometry3d over = Eigen::Isometry3d::Identity();
+  over.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  over.translation() = Eigen::Vector3d(0.95, -0.3, 1.15);
+  ASSERT_TRUE(manipulator.moveArmToPose(over));
+  const int site = mj_name2id(world.model(), mjOBJ_SITE, "grasp_site");
+  const auto handHeight = [&] { return world.data()->site_xpos[3 * site + 2]; };
+  const double start = handHeight();
+  Eigen::Isometry3d into = over;
+  into.translation().z() = 0.8;  // 12 cm under the counter's top
+  const Outcome blocked = manipulator.moveHandStraight(into);
+  EXPECT_EQ(blocked.failure, Failure::Collision);
+  EXPECT_NE(blocked.detail.find("would bring"), std::string::npos) << blocked.detail;
+  EXPECT_NEAR(handHeight(), start, 0.005);
+  const Outcome partway = manipulator.moveHandStraight(into, Manipulator::Way::UntilBlocked);
+  ASSERT_TRUE(partway) << toString(partway.failure) << ": " << partway.detail;
+  EXPECT_LT(handHeight(), start - 0.05);
+  EXPECT_GT(handHeight(), 0.92);  // the counter's top
+}
+
 // A free arm configuration the straight joint-space line from `from` cannot reach.
 Eigen::VectorXd goalBehindAnObstacle(sim::SimWorld& world, const MotionSettings& settings, const Eigen::VectorXd& from) {
   KinematicModel kinematics(world.model(), settings.robot);

@@ -153,6 +153,34 @@ TEST_F(KitchenMotion, TheCollisionWorldSeesTheCounterAndTheRobotItself) {
   EXPECT_TRUE(collisions->armInCollision(folded));
 }
 
+// Straight motions into a vessel check the arm's links and leave out the
+// hand: a hand pointing down onto the counter touches it with its links clear.
+TEST_F(KitchenMotion, TheArmsLinksAreCheckedApartFromTheHand) {
+  const int hand_body = world.model()->site_bodyid[mj_name2id(world.model(), mjOBJ_SITE, "grasp_site")];
+  const auto inHand = [&](const std::string& geom) {
+    for (int body = world.model()->geom_bodyid[mj_name2id(world.model(), mjOBJ_GEOM, geom.c_str())]; body > 0;
+         body = world.model()->body_parentid[body])
+      if (body == hand_body) return true;
+    return false;
+  };
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
+  down.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // approach pointing down
+  down.translation() = Eigen::Vector3d(0.95, -0.3, 0.93);  // the grasp point 1 cm above the counter top
+  std::mt19937 rng(3);
+  std::optional<Eigen::VectorXd> on_counter;
+  for (int attempt = 0; attempt < 20 && !(on_counter && !collisions->armTouchesItself(*on_counter)); ++attempt)
+    on_counter = kinematics.solveIk(down, kinematics.randomArm(rng), settings.ik, rng);
+  ASSERT_TRUE(on_counter && !collisions->armTouchesItself(*on_counter));
+  ASSERT_TRUE(collisions->armInCollision(*on_counter));
+  EXPECT_TRUE(inHand(collisions->firstContact().first)) << collisions->firstContact().first;
+  const auto [clear_link, clear_other] = collisions->armLinkContact(*on_counter);
+  EXPECT_TRUE(clear_link.empty()) << clear_link << " touches " << clear_other;
+  const Eigen::VectorXd into_counter = Eigen::VectorXd::Zero(7);  // the arm straight ahead at shoulder height
+  const auto [link, other] = collisions->armLinkContact(into_counter);
+  ASSERT_FALSE(link.empty());
+  EXPECT_FALSE(inHand(link)) << link << " touches " << other;
+}
+
 TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
   kinematics.setBase({-1.5, 0.0, 0.0});
   collisions->refreshWorld();
@@ -256,6 +284,42 @@ TEST(Grasps, AWideVesselIsHeldByItsRimWithDistinctDownwardHands) {
     for (size_t j = 0; j < i; ++j)
       EXPECT_FALSE(grasps[i].hand.isApprox(grasps[j].hand, 1e-6)) << "candidates " << j << " and " << i << " are one hand";
   }
+}
+
+// Leaning along a narrow rim, the open inner finger would come down onto
+// the wall before it is inside: a mug's rim is pinched from higher up than a pot's.
+TEST(Grasps, ANarrowRimIsApproachedSteeperThanAWideOne) {
+  const auto steepest = [](double radius, double wall) {
+    core::ObjectEvidence vessel;
+    vessel.position = {1.0, -0.45, 0.97};
+    vessel.extents.length = vessel.extents.width = core::Quantity{2 * radius, 0.001};
+    vessel.extents.height = core::Quantity{0.095, 0.001};
+    vessel.cavity.opening = core::Quantity{2 * (radius - wall), 0.001};
+    double flattest = -1;  // the approach's highest z: the most leaning candidate
+    for (const Grasp& grasp : graspsFor(vessel, Eigen::Vector2d(0.4, -0.45), GraspSettings{}))
+      flattest = std::max(flattest, grasp.hand.linear().col(0).z());
+    return flattest;
+  };
+  EXPECT_LT(steepest(0.046, 0.004), -std::cos(0.6)) << "a mug's rim is approached leaning 0.8 rad or more";
+  EXPECT_GT(steepest(0.11, 0.004), -std::cos(0.7)) << "a pot's rim is no longer approached leaning";
+}
+
+// Held near the robot's end and leaning away from the robot, a stick turned
+// end down has the hand above it, pointing down towards the free end.
+TEST(Grasps, AStickIsHeldFirstNearTheRobotsEndLeaningTowardsTheOther) {
+  core::ObjectEvidence spoon;
+  spoon.position = {0.8, -0.5, 0.63};
+  spoon.yaw = 0.3;  // mostly pointing away from the robot
+  spoon.extents.length = core::Quantity{0.16, 0.001};
+  spoon.extents.width = core::Quantity{0.02, 0.001};
+  spoon.extents.height = core::Quantity{0.012, 0.001};
+  const Eigen::Vector2d robot(0.2, -0.5);
+  const std::vector<Grasp> grasps = graspsFor(spoon, robot, GraspSettings{});
+  ASSERT_FALSE(grasps.empty());
+  const Eigen::Vector3d along(std::cos(spoon.yaw), std::sin(spoon.yaw), 0.0);
+  const Eigen::Vector3d first = grasps.front().hand.translation() - Eigen::Vector3d(0.8, -0.5, 0.63);
+  EXPECT_LT(first.dot(along), -0.04) << "the first grasp is not near the robot's end";
+  EXPECT_GT(grasps.front().hand.linear().col(0).dot(along), 0.3) << "the first grasp does not lean towards the far end";
 }
 
 TEST(TimeParameterization, StaysWithinTheLimitsAndStopsAtEveryWaypoint) {

@@ -86,7 +86,7 @@ TEST_F(KitchenPrimitives, AServedBowlWithItsSpoonMeetsTheGoalAtItsPlace) {
 
 TEST(Primitives, BadBindingsAreNamedByPath) {
   const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_ready_tilt": 1.6, "pour_clearance": 0.03, "stir_strokes": 2,
-      "stir_above_floor": 0.004, "hover": 0.05, "fasten_turn": 1.5},
+      "stir_above_floor": 0.004, "hover": 0.05, "insert_depth": 0.03, "fasten_turn": 1.5},
       "domains": {"kitchen": {"pour": {"primitive": "pour", "object": 0},
                               "serve": {"primitive": "teleport", "object": 0}}}})");
   try {

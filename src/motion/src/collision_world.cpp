@@ -84,6 +84,10 @@ CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
   const int root = mj_name2id(m, mjOBJ_BODY, kinematics.robot().root_body.c_str());
   if (root < 0) throw MotionError("the model has no body '" + kinematics.robot().root_body + "'");
   hand_body_ = m->site_bodyid[mj_name2id(m, mjOBJ_SITE, kinematics.robot().hand_site.c_str())];
+  const std::vector<std::string>& arm_joints = kinematics.robot().arm_joints;
+  const int first_arm_joint = arm_joints.empty() ? -1 : mj_name2id(m, mjOBJ_JOINT, arm_joints.front().c_str());
+  if (first_arm_joint < 0) throw MotionError("the model has no arm joint '" + (arm_joints.empty() ? "" : arm_joints.front()) + "'");
+  arm_body_ = m->jnt_bodyid[first_arm_joint];
   finger_contacts_allowed_.assign(m->ngeom, 0);
   kinematics_.forward();
   for (int geom = 0; geom < m->ngeom; ++geom) {
@@ -148,10 +152,19 @@ bool CollisionWorld::inCollision() { return collides(nullptr); }
 
 std::pair<std::string, std::string> CollisionWorld::firstContact() {
   std::pair<int, int> contact{-1, -1};
-  if (!collides(&contact)) return {};
-  const mjModel* m = kinematics_.model();
+  return collides(&contact) ? namesOf(contact) : std::pair<std::string, std::string>{};
+}
+
+std::pair<std::string, std::string> CollisionWorld::armLinkContact(const Eigen::VectorXd& q) {
+  kinematics_.setArm(q);
+  placeRobot();
+  std::pair<int, int> contact{-1, -1};
+  return touchesWorld(&contact, false) ? namesOf(contact) : std::pair<std::string, std::string>{};
+}
+
+std::pair<std::string, std::string> CollisionWorld::namesOf(const std::pair<int, int>& contact) const {
   auto name = [&](int geom) {
-    const char* text = mj_id2name(m, mjOBJ_GEOM, geom);
+    const char* text = mj_id2name(kinematics_.model(), mjOBJ_GEOM, geom);
     return text ? std::string(text) : "geom " + std::to_string(geom);
   };
   return {name(contact.first), name(contact.second)};
@@ -177,7 +190,11 @@ bool CollisionWorld::touchesItself(std::pair<int, int>* contact) const {
 
 bool CollisionWorld::collides(std::pair<int, int>* contact) {
   placeRobot();
-  const auto touches_world = [&](const Part& part) {
+  return touchesWorld(contact, true) || touchesItself(contact);
+}
+
+bool CollisionWorld::touchesWorld(std::pair<int, int>* contact, bool hand_too) {
+  const auto touches = [&](const Part& part) {
     ContactSearch search;
     if (isFinger(part)) search.allowed = &finger_contacts_allowed_;
     world_manager_->collide(part.object.get(), &search, stopAtFirstContact);
@@ -187,11 +204,13 @@ bool CollisionWorld::collides(std::pair<int, int>* contact) {
     }
     return search.found;
   };
+  const mjModel* m = kinematics_.model();
   for (const auto& part : robot_)
-    if (touches_world(part)) return true;
+    if ((hand_too || (inSubtree(m, part.body, arm_body_) && !inSubtree(m, part.body, hand_body_))) && touches(part)) return true;
+  if (!hand_too) return false;
   for (size_t index : held_parts_)  // what the hand carries moves with the robot
-    if (touches_world(world_[index])) return true;
-  return touchesItself(contact);
+    if (touches(world_[index])) return true;
+  return false;
 }
 
 void CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents) {

@@ -27,6 +27,8 @@ constexpr double kMaxInwardPitch = 0.5;
 constexpr double kElongated = 3.0;     // length over width beyond which an object is held near an end
 constexpr double kMinWall = 0.004;     // rims thinner than this are pinched as if this thick
 constexpr int kRimGrasps = 6;          // around the rim, nearest first
+constexpr double kWallClearance = 0.01;  // metres the inner finger keeps above the wall on the way in
+constexpr double kPathStep = 0.005;      // between the points of that way checked
 
 // A hand coming down, leaning by `pitch` towards `lean` (horizontal), its
 // fingers closing along `closing` made square to the approach.
@@ -45,7 +47,10 @@ void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
   const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
   if (along.dot(away) < 0) along = -along;  // the hand leans along the object, away from the robot
   std::vector<double> offsets{0.0};
-  if (isElongated(object)) offsets = {length / 2 - s.end_margin, -(length / 2 - s.end_margin), 0.0};
+  // Near the robot's end first: leaning away from the robot, that hand points
+  // towards the far end, so with the far end down in a vessel it comes from
+  // above the stick, not with the wrist below the hand.
+  if (isElongated(object)) offsets = {-(length / 2 - s.end_margin), length / 2 - s.end_margin, 0.0};
   for (double offset : offsets)
     for (double pitch : kPitches) {
       // The pads' lowest corner is finger_tip along the approach and half a pad
@@ -57,6 +62,22 @@ void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
       const Eigen::Vector3d at(object.position[0], object.position[1], z);
       grasps.push_back(withPregrasp(downwardHand(at + offset * along, along, across, pitch), width, s.approach));
     }
+}
+
+// Whether the inner finger's lowest point, coming in along `approach` to
+// its place `inner_pad` (the preshaped fingers' inner pad, inside the rim),
+// stays `kWallClearance` above the rim wherever it passes over the wall
+// between radii `inner` and `outer`: leaning across a narrow vessel, it
+// would run into the wall on the way down.
+bool innerPadClearsWall(const Eigen::Vector3d& centre, const Eigen::Vector3d& inner_pad, const Eigen::Vector3d& approach,
+                        double inner, double outer, double depth_below_rim, double travel) {
+  for (double t = 0; t <= travel; t += kPathStep) {
+    const Eigen::Vector3d at = inner_pad - t * approach;
+    const double radius = std::hypot(at.x() - centre.x(), at.y() - centre.y());
+    const double above_rim = t * -approach.z() - depth_below_rim;
+    if (radius > inner && radius < outer && above_rim < kWallClearance) return false;
+  }
+  return true;
 }
 
 void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
@@ -76,8 +97,13 @@ void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
     for (double pitch : kPitches)
       for (const Eigen::Vector3d& lean : {along_rim, Eigen::Vector3d(-along_rim), Eigen::Vector3d(-radial)}) {
         if (pitch == 0.0 && lean != along_rim) continue;  // straight down, every lean is the same hand
-        if (lean.dot(radial) > -0.5 || pitch <= kMaxInwardPitch)
-          grasps.push_back(withPregrasp(downwardHand(at, lean, radial, pitch), wall, s.approach));
+        if (lean.dot(radial) <= -0.5 && pitch > kMaxInwardPitch) continue;
+        const Eigen::Isometry3d hand = downwardHand(at, lean, radial, pitch);
+        const Eigen::Vector3d approach = hand.linear().col(0);
+        const Eigen::Vector3d inner_pad = at - (wall + s.preshape_clearance) / 2 * radial;
+        const double pad_below_rim = top - at.z() + s.finger_tip * std::cos(pitch) + s.pad_half_height * std::sin(pitch);
+        if (innerPadClearsWall(centre, inner_pad, approach, inner, outer, pad_below_rim, s.approach))
+          grasps.push_back(withPregrasp(hand, wall, s.approach));
       }
   }
 }

@@ -28,6 +28,7 @@ constexpr double kNudge = 0.02;        // steps of the search for a free base po
 const double kArmNudges[] = {0.1, 0.25, 0.5};  // radians per joint: the search for a free arm configuration next to a stuck one
 constexpr int kArmNudgeSamples = 40;           // per spread
 constexpr int kFreeIkAttempts = 3;     // IK from the given seed, the rest posture, a random one
+constexpr int kClearLinkIkAttempts = 12;  // the same, then more random ones: a stroke's end with the elbow up
 // Where the hand of a driving robot holds what it carries, in the base's
 // frame, the first that is free: drawn in high, or further out where a wide
 // object or the hand's turn would touch the head; never so low that what
@@ -49,7 +50,6 @@ constexpr double kTuckClearance = 0.03;
 // object and centre a thin one between them, but a thin wall, squeezed harder,
 // lets the pads through.
 constexpr double kSqueeze = 0.01;
-constexpr double kPreshapeClearance = 0.04;  // the fingers open this much wider than the object
 constexpr double kNear = 0.02;          // slack around a perceived box that still counts as the object
 // Standing poses: this far behind the hand's first pose (m), this far to
 // either side, headings spread by this much (rad).
@@ -120,11 +120,15 @@ bool Manipulator::withinReach(const Eigen::Isometry3d& pose) {
 bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
   if (kinematics_->beyondReach(poses)) return false;  // most stands fail here, before any IK
   bool reachable = true;
+  Eigen::VectorXd previous = kinematics_->restPosture();
   for (size_t i = 0; i < poses.size() && reachable; ++i) {
     if (checks.zone && i == checks.zone->from_pose) collisions_->ignoreObjectsIn(checks.zone->centre, checks.zone->half_extents);
-    reachable = i < checks.ik_only_from ? freeIk(poses[i], kinematics_->restPosture()).has_value()
-                                        : kinematics_->solveIk(poses[i], kinematics_->restPosture(), settings_.ik, rng_).has_value();
-    reachable = reachable && withinReach(poses[i]);
+    // A pose reached on from the one before, as a stroke into a vessel is:
+    // the hand may touch there, the rest of the arm may not.
+    const auto q = i < checks.ik_only_from ? freeIk(poses[i], kinematics_->restPosture())
+                                           : kinematics_->solveIk(poses[i], previous, continuousIk(), rng_);
+    reachable = q && (i < checks.ik_only_from || collisions_->armLinkContact(*q).first.empty()) && withinReach(poses[i]);
+    if (q) previous = *q;
   }
   if (checks.zone) collisions_->stopIgnoring();
   return reachable;
@@ -357,7 +361,7 @@ void Manipulator::escapeCollision() {
   for (const Eigen::Vector3d& away : {Eigen::Vector3d(Eigen::Vector3d::UnitZ()), Eigen::Vector3d(-Eigen::Vector3d::UnitZ()), back}) {
     Eigen::Isometry3d out = hand;
     out.translation() += kEscape * away;
-    const bool moved_out = static_cast<bool>(moveHandStraight(out));
+    const bool moved_out = static_cast<bool>(moveHandStraight(out, Way::Unchecked));
     sync();
     if (moved_out && !collisions_->armInCollision(withinLimits(kinematics_->arm()))) return;
   }
@@ -432,16 +436,25 @@ Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const 
   // The configuration at `from` is solved from one at `to` (which may touch
   // what the hand reaches for): the straight motion between them then stays
   // in one branch of the arm's solutions.
-  const auto end = kinematics_->solveIk(to, kinematics_->arm(), settings_.ik, rng_);
+  // The arm's links clear at `to`, so that the straight motion may get there.
+  std::optional<Eigen::VectorXd> end;
+  for (int attempt = 0; attempt < kClearLinkIkAttempts && !end; ++attempt) {
+    const Eigen::VectorXd seed = attempt == 0 ? kinematics_->arm() : attempt == 1 ? kinematics_->restPosture() : kinematics_->randomArm(rng_);
+    end = kinematics_->solveIk(to, seed, settings_.ik, rng_);
+    if (end && !collisions_->armLinkContact(*end).first.empty()) end.reset();
+  }
   if (!end) return moveArmToPose(from);
   const auto start = kinematics_->solveIk(from, *end, continuousIk(), rng_);
   if (!start || collisions_->armInCollision(*start)) return moveArmToPose(from);
   return moveArmDirect(*start);
 }
 
-Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
+Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to, Way way) {
   sync();
   std::vector<Eigen::VectorXd> waypoints{kinematics_->arm()};
+  // Starting within the margin of something (a drawer's front over the
+  // forearm), no step can be judged by the check.
+  if (way != Way::Unchecked && !collisions_->armLinkContact(waypoints.front()).first.empty()) way = Way::Unchecked;
   const Eigen::Isometry3d from = kinematics_->handPose(waypoints.back());
   const double length = (to.translation() - from.translation()).norm();
   const double angle = Eigen::AngleAxisd(to.linear() * from.linear().transpose()).angle();
@@ -457,6 +470,11 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to) {
     const auto q = kinematics_->solveIk(target, waypoints.back(), continuousIk(), rng_);
     if (!q || (*q - waypoints.back()).cwiseAbs().maxCoeff() > kMaxStraightJump)
       return failed(Failure::IkFailure, "a straight hand motion leaves the arm's reach");
+    if (way != Way::Unchecked)
+      if (const auto [link, other] = collisions_->armLinkContact(*q); !link.empty()) {
+        if (way == Way::UntilBlocked && waypoints.size() > 1) break;
+        return failed(Failure::Collision, "a straight hand motion would bring " + link + " into " + other);
+      }
     waypoints.push_back(*q);
   }
   return followArmPath(waypoints, 0.5);
@@ -490,7 +508,8 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
   const std::vector<Grasp> candidates = graspsFor(object, Eigen::Vector2d(base.x, base.y), grasps_);
   double widest = 0;
   for (const Grasp& grasp : candidates) widest = std::max(widest, grasp.width);
-  controller_.open(std::min(grasps_.open_width, widest + kPreshapeClearance));
+  const double preshape = std::min(grasps_.open_width, widest + grasps_.preshape_clearance);
+  controller_.open(preshape);
   Outcome last = failed(Failure::IkFailure, "no standing pose reaches a grasp of " + object.id);
   for (const Grasp& grasp : candidates) {
     Eigen::Isometry3d lifted = grasp.hand;
@@ -511,7 +530,7 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     collisions_->ignoreObjectsIn(centre, half);
     if (Outcome in = moveHandStraight(grasp.hand); !in) {  // nothing moved: the next grasp is tried from here
       collisions_->stopIgnoring();
-      if (in.failure != Failure::IkFailure) return in;
+      if (!in.anotherPoseMayDo()) return in;
       last = in;
       continue;
     }
@@ -536,10 +555,12 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
       chooseCarryPosture();
       return up;
     }
-    // Beyond the arm's reach on the way up (moveHandStraight moves only
-    // once every step is solved): let go, back out, try the next grasp.
-    if (up.failure != Failure::IkFailure) return up;
+    // Beyond the arm's reach or blocked on the way up (moveHandStraight
+    // moves only once every step is solved): let go, back out, try the next grasp.
+    if (!up.anotherPoseMayDo()) return up;
     if (!release((grasp.pregrasp.translation() - grasp.hand.translation()).norm())) return up;
+    // Let go, the fingers opened wide: from there they would not close on the next grasp in time.
+    controller_.open(preshape);
     last = up;
   }
   return last;
@@ -580,7 +601,7 @@ Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
       lowered = moveHandStraight(release_pose);
     }
     if (lowered) return release(grasps_.approach);
-    if (lowered.failure != Failure::IkFailure) return lowered;
+    if (!lowered.anotherPoseMayDo()) return lowered;
     last = lowered;
   }
   return last;
@@ -604,9 +625,10 @@ Outcome Manipulator::release(double distance) {
   Eigen::Isometry3d back = kinematics_->handPose(kinematics_->arm());
   back.translation() -= distance * back.linear().col(0);
   phase("retreat");
-  // Where the straight way back leaves the arm's reach, around it.
-  const Outcome retreated = moveHandStraight(back);
-  return retreated || retreated.failure != Failure::IkFailure ? retreated : moveArmToPose(back);
+  // Straight back as far as the arm's links stay clear; where the first
+  // step already leaves the arm's reach or touches, around it.
+  const Outcome retreated = moveHandStraight(back, Way::UntilBlocked);
+  return retreated || !retreated.anotherPoseMayDo() ? retreated : moveArmToPose(back);
 }
 
 Outcome Manipulator::carry(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& also_reachable) {
@@ -630,7 +652,11 @@ Outcome Manipulator::carry(const std::vector<Eigen::Isometry3d>& poses, const st
   return {};
 }
 
-Outcome Manipulator::stroke(const Eigen::Isometry3d& pose) { return moveHandStraight(pose * hand_in_object_); }
+Outcome Manipulator::stroke(const Eigen::Isometry3d& pose, Way way) { return moveHandStraight(pose * hand_in_object_, way); }
+
+Outcome Manipulator::readyForStroke(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+  return moveArmBeforeStraight(from * hand_in_object_, to * hand_in_object_);
+}
 
 Outcome Manipulator::articulate(const std::string& region, const Eigen::Vector3d& front, bool open) {
   if (!held_.empty()) return failed(Failure::PreconditionNotMet, "the hand holds " + held_ + " and cannot work " + region);

@@ -13,7 +13,6 @@ using core::FieldReader;
 using core::numberInRange;
 
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
-constexpr int kRolls = 36;            // turns about a stick's axis searched for a level hand
 constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
 constexpr double kSpotClearance = 0.02;
 
@@ -63,23 +62,16 @@ Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
 }
 
 // Object poses whose free end points straight down and sits at each of
-// `points`. Turned about its own axis so that the hand's approach is as
-// level as it can be, pointing along `heading`: a hand holding a stick
-// upright from the side.
+// `points`, turned about the vertical so that the hand's approach points
+// along `heading`: a hand holding a stick upright from the side. How far the
+// approach tilts from level is the grasp's: held near its upper end, leaning
+// towards the free end, the hand comes from above.
 std::vector<Eigen::Isometry3d> endDownPoses(const Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points,
                                             double heading) {
   const Eigen::Vector3d end = freeEnd(manipulator);
   const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(end.normalized(), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Vector3d approach = manipulator.handInObject().linear().col(0);  // in the object's frame
-  Eigen::Matrix3d best = down;
-  double best_tilt = 2.0;
-  for (int k = 0; k < kRolls; ++k) {
-    const Eigen::Matrix3d turned = Eigen::AngleAxisd(2 * M_PI * k / kRolls, Eigen::Vector3d::UnitZ()) * down;
-    const double tilt = std::abs((turned * approach).z());
-    if (tilt < best_tilt) best_tilt = tilt, best = turned;
-  }
-  const Eigen::Vector3d level = best * approach;
-  const Eigen::Matrix3d rotation = yawRotation(heading - std::atan2(level.y(), level.x())) * best;
+  const Eigen::Vector3d approach = down * manipulator.handInObject().linear().col(0);
+  const Eigen::Matrix3d rotation = yawRotation(heading - std::atan2(approach.y(), approach.x())) * down;
   std::vector<Eigen::Isometry3d> poses;
   for (const auto& point : points) poses.push_back(poseAt(rotation, point - rotation * end));
   return poses;
@@ -95,7 +87,7 @@ Outcome carryEndDown(Manipulator& manipulator, const std::vector<Eigen::Vector3d
   for (int k = 0; k < kDirections; ++k) {
     chosen = endDownPoses(manipulator, points, first + (k % 2 ? 1 : -1) * ((k + 1) / 2) * (2 * M_PI / kDirections));
     outcome = manipulator.carry({chosen.front()}, {chosen.begin() + 1, chosen.end()});
-    if (outcome || outcome.failure != Failure::IkFailure) return outcome;
+    if (outcome || !outcome.anotherPoseMayDo()) return outcome;
   }
   return outcome;
 }
@@ -216,7 +208,7 @@ class Pour : public Primitive {
     std::vector<double> headings{std::atan2(roll.y(), roll.x()), std::atan2(-roll.y(), -roll.x())};
     for (int k = 1; k < kDirections; k += 2) headings.push_back(headings.front() + M_PI * k / (kDirections / 2));
     Outcome outcome = failed(Failure::IkFailure, "no heading tilts " + source.id + " over " + args.target->id);
-    for (size_t k = 0; k < headings.size() && outcome.failure == Failure::IkFailure; ++k) {
+    for (size_t k = 0; k < headings.size() && outcome.anotherPoseMayDo(); ++k) {
       const Eigen::Vector3d towards(std::cos(headings[k]), std::sin(headings[k]), 0.0);
       // Held short of pouring over the target, tilted there, and back before
       // it leaves: the stream starts and stops over the target alone.
@@ -241,12 +233,21 @@ class IntoVessel : public Primitive {
     const double depth = vessel.cavity.inner_depth ? vessel.cavity.inner_depth->value : heightOf(vessel) * 0.8;
     const Eigen::Vector3d above = rim + Eigen::Vector3d(0, 0, context.settings.hover);
     const Eigen::Vector3d floor = rim - Eigen::Vector3d(0, 0, depth - context.settings.stir_above_floor);
+    // A stir must reach the floor; an insertion goes as deep as the arm
+    // clears the rim, and at least insert_depth: let go, the end drops to the floor.
+    const Eigen::Vector3d deep_enough = stir_ ? floor : rim - Eigen::Vector3d(0, 0, std::min(depth, context.settings.insert_depth));
     std::vector<Eigen::Isometry3d> poses;
-    if (Outcome over = carryEndDown(m, {above, floor}, poses); !over) return over;
+    if (Outcome over = carryEndDown(m, {above, deep_enough}, poses); !over) return over;
     const Eigen::Isometry3d hover = poses.front();
     const int strokes = stir_ ? context.settings.stir_strokes : 1;
+    // A stir goes all the way down: the stand and the arm's configuration
+    // were chosen with the arm's links clear at the floor.
+    const Manipulator::Way way = stir_ ? Manipulator::Way::Unchecked : Manipulator::Way::UntilBlocked;
+    const Eigen::Isometry3d bottom = poseAt(hover.linear(), floor - hover.linear() * freeEnd(m));
+    // Planned to the hover, the arm may stand where the way down touches: from another configuration there.
+    if (const Outcome ready = m.readyForStroke(hover, bottom); !ready) return ready;
     for (int stroke = 0; stroke < strokes; ++stroke) {
-      if (Outcome down = m.stroke(poseAt(hover.linear(), floor - hover.linear() * freeEnd(m))); !down) return down;
+      if (Outcome down = m.stroke(bottom, way); !down) return down;
       if (!stir_) break;
       if (Outcome up = m.stroke(hover); !up) return up;
     }
@@ -357,7 +358,8 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
   diagnostics.throwIfAny();
   root.rejectUnknownKeys({"motion", "domains"});
   PrimitiveSettings s;
-  core::readSection(root, "motion", {"pour_tilt", "pour_ready_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover", "fasten_turn"},
+  core::readSection(root, "motion", {"pour_tilt", "pour_ready_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover",
+                                     "insert_depth", "fasten_turn"},
                     [&](const FieldReader& r) {
                       s.pour_tilt = numberInRange(r, "pour_tilt", 0.5, 3.0);
                       s.pour_ready_tilt = numberInRange(r, "pour_ready_tilt", 0, s.pour_tilt);
@@ -365,6 +367,7 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
                       s.stir_strokes = static_cast<int>(numberInRange(r, "stir_strokes", 1, 20));
                       s.stir_above_floor = numberInRange(r, "stir_above_floor", 0, 0.05);
                       s.hover = numberInRange(r, "hover", 0.01, 0.3);
+                      s.insert_depth = numberInRange(r, "insert_depth", 0.005, 0.2);
                       s.fasten_turn = numberInRange(r, "fasten_turn", 0, 6.3);
                     });
   const core::Json* domains = document.contains("domains") ? &document["domains"] : nullptr;

@@ -33,6 +33,12 @@ class CollisionWorld {
   bool inCollision();
   // The geom names of the first colliding pair, for a reason; empty when free.
   std::pair<std::string, std::string> firstContact();
+  // The first pair in which one of the arm's links short of the hand (those
+  // the arm joints move) touches the world at `q`; empty when none does. The
+  // hand, its fingers and what they hold are left out: they go where a motion
+  // is meant to touch, such as a stick into a vessel. So are the base and
+  // torso, which an arm motion does not move. Updates the mirror's arm.
+  std::pair<std::string, std::string> armLinkContact(const Eigen::VectorXd& q);
 
   // Leaves out of the world the free objects whose origin lies in the box
   // around `centre` (half extents, world axes): the object perception saw
@@ -58,6 +64,8 @@ class CollisionWorld {
   void restoreIgnored();
   bool isFinger(const Part& part) const;
   bool collides(std::pair<int, int>* contact);
+  bool touchesWorld(std::pair<int, int>* contact, bool hand_too);
+  std::pair<std::string, std::string> namesOf(const std::pair<int, int>& contact) const;
   bool touchesItself(std::pair<int, int>* contact) const;
 
   KinematicModel& kinematics_;
@@ -69,7 +77,7 @@ class CollisionWorld {
   std::string held_name_;
   std::vector<size_t> ignored_parts_;
   std::vector<char> finger_contacts_allowed_;  // per geom, while a grasp is under way
-  int held_body_ = -1, hand_body_ = -1;
+  int held_body_ = -1, hand_body_ = -1, arm_body_ = -1;  // arm_body_: the first arm joint's
   Eigen::Isometry3d hand_to_held_ = Eigen::Isometry3d::Identity();
 };
 

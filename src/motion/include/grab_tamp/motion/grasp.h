@@ -1,9 +1,10 @@
 #pragma once
 // Grasps from object evidence (the oriented box and cavity that perception
 // measured), never from the simulator: a side grasp across the body for
-// objects the fingers span, a top grasp across the narrow axis (near either
-// end of an elongated object first, so that most of it hangs free), and for
-// open vessels too wide to span, top grasps pinching the rim's wall.
+// objects the fingers span, a top grasp across the narrow axis (near the
+// robot's end of an elongated object first, so that most of it hangs free),
+// and for open vessels too wide to span, top grasps pinching the rim's wall
+// whose inner finger passes over the wall on the way in.
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -19,7 +20,8 @@ struct Grasp {
 
 struct GraspSettings {
   double max_width = 0.085;    // the widest object grasped (the predicate GRASPABLE's bound)
-  double open_width = 0.11;    // the fingers' full opening, for clearance on the way in
+  double open_width = 0.11;    // the fingers' full opening
+  double preshape_clearance = 0.04;  // on the way in, the fingers open this much wider than the object
   double approach = 0.1;       // distance of the pre-grasp from the grasp
   double side_height = 0.5;    // side grasps hold at this fraction of the height
   double top_depth = 0.015;    // top grasps close this far below the top

@@ -25,6 +25,11 @@ struct Outcome {
   Failure failure = Failure::None;
   std::string detail;
   explicit operator bool() const { return failure == Failure::None; }
+  // No reachable or plannable motion to the pose from here, and nothing
+  // moved: another candidate pose may do.
+  bool anotherPoseMayDo() const {
+    return failure == Failure::IkFailure || failure == Failure::PlanningTimeout || failure == Failure::Collision;
+  }
 };
 
 class Controller {
@@ -51,8 +56,9 @@ struct MotionCancelled : std::runtime_error {
 
 // How standingPose checks its poses. From `zone->from_pose` on, with the
 // object in the zone left out (CollisionWorld::ignoreObjectsIn): the grasp
-// and the lift. From `ik_only_from` on, only for reach, not for collisions:
-// the strokes that touch a vessel's floor.
+// and the lift. From `ik_only_from` on, each reached on from the one before
+// and checked for the arm's links alone, not the hand or what it holds: the
+// strokes that touch a vessel's floor.
 struct GraspZone {
   Eigen::Vector3d centre, half_extents;
   size_t from_pose;
@@ -77,8 +83,13 @@ class Manipulator {
   Outcome moveArmToPose(const Eigen::Isometry3d& hand);
   // To `from`, in a configuration from which the straight hand motion to `to` is continuous.
   Outcome moveArmBeforeStraight(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
-  // Straight hand motion to `to` through IK steps a centimetre apart.
-  Outcome moveHandStraight(const Eigen::Isometry3d& to);
+  // Straight hand motion to `to` through IK steps a centimetre apart. Checked:
+  // no step may bring an arm link short of the hand into the world
+  // (CollisionWorld::armLinkContact). UntilBlocked: it stops short before the
+  // first step that would. Unchecked: out of a start in collision. From a
+  // start where an arm link is already in contact, every way is unchecked.
+  enum class Way { Checked, UntilBlocked, Unchecked };
+  Outcome moveHandStraight(const Eigen::Isometry3d& to, Way way = Way::Checked);
   // Straight joint-space motion, checked densely for collisions.
   Outcome moveArmDirect(const Eigen::VectorXd& goal);
   // Stands where it can, grasps by the first reachable candidate, lifts.
@@ -92,9 +103,12 @@ class Manipulator {
   // moves straight in joint space (collision-checked) from pose to pose.
   // The stand must also reach `also_reachable`, poses of later strokes.
   Outcome carry(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& also_reachable = {});
-  // Straight hand motion that takes the held object to `pose`, unchecked:
-  // the stroke of a stirrer to a vessel's floor.
-  Outcome stroke(const Eigen::Isometry3d& pose);
+  // Straight hand motion that takes the held object to `pose`, where the
+  // hand and the object may touch: the stroke of a stirrer to a vessel's floor.
+  Outcome stroke(const Eigen::Isometry3d& pose, Way way = Way::Checked);
+  // Takes the held object to `from` in an arm configuration from which a
+  // stroke to `to` keeps the arm's links clear, where one exists.
+  Outcome readyForStroke(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
   // Opens the fingers where the hand is and backs off `distance` along the approach.
   Outcome release(double distance);
   // Drives a region's articulation with the hand at `front` (a point the

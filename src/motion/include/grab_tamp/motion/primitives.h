@@ -50,6 +50,7 @@ struct PrimitiveSettings {
   int stir_strokes = 2;
   double stir_above_floor = 0.004;  // the stirrer's end comes this close to the inner floor
   double hover = 0.05;            // a free end waits this far above a rim before it goes in
+  double insert_depth = 0.03;     // an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
   double fasten_turn = 1.5;       // radians the wrist turns a tool's tip on the screw head
   std::map<std::string, std::map<std::string, ActionBinding>> domains;  // domain -> action -> binding
 
