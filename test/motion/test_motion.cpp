@@ -206,6 +206,30 @@ TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
   EXPECT_TRUE(collisions->held().empty());
 }
 
+// Placing an object back where it came from, the grasp zone around the
+// spot holds the held object itself: it must stay with the hand, not be
+// taken out of the world a second time (FCL's tree would be corrupted).
+TEST_F(KitchenMotion, AGraspZoneAroundTheHeldObjectLeavesItWithTheHand) {
+  kinematics.setBase({-1.5, 0.0, 0.0});
+  const Eigen::VectorXd q = kinematics.restPosture();
+  kinematics.setArm(q);
+  const int cup = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
+  const int address = world.model()->jnt_qposadr[world.model()->body_jntadr[cup]];
+  const Eigen::Isometry3d hand = kinematics.handPose(q);
+  for (int i = 0; i < 3; ++i) kinematics.data()->qpos[address + i] = hand.translation()[i];
+  collisions->refreshWorld();
+  collisions->attach("cup_a");
+  for (int round = 0; round < 3; ++round) {
+    collisions->ignoreObjectsIn(hand.translation(), Eigen::Vector3d(0.1, 0.1, 0.1));
+    EXPECT_FALSE(collisions->armInCollision(q));
+    collisions->stopIgnoring();
+  }
+  collisions->detach();
+  // Let go in the open, the cup is part of the world again: an arm swung through it touches it.
+  EXPECT_TRUE(collisions->armInCollision(q)) << "the let-go cup, still at the hand, is not in the world";
+  EXPECT_NE(collisions->firstContact().second.find("cup_a"), std::string::npos) << collisions->firstContact().second;
+}
+
 TEST_F(KitchenMotion, PlansAroundTheCounterAndItsObjects) {
   std::mt19937 rng(11);
   Eigen::Isometry3d above_cup = Eigen::Isometry3d::Identity();

@@ -221,7 +221,8 @@ void CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen:
   for (int body = 1; body < m->nbody; ++body) {
     const bool free = m->body_jntnum[body] == 1 && m->jnt_type[m->body_jntadr[body]] == mjJNT_FREE;
     const Eigen::Vector3d offset = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - centre;
-    if (free && (offset.cwiseAbs().array() <= half_extents.array()).all()) bodies.push_back(body);
+    // Not the held object: it moves with the hand, out of the world manager already.
+    if (free && body != held_body_ && (offset.cwiseAbs().array() <= half_extents.array()).all()) bodies.push_back(body);
   }
   for (size_t i = 0; i < world_.size(); ++i)
     if (std::find(bodies.begin(), bodies.end(), world_[i].body) != bodies.end()) {
@@ -235,6 +236,7 @@ void CollisionWorld::ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen:
 
 void CollisionWorld::restoreIgnored() {
   for (size_t index : ignored_parts_) world_manager_->registerObject(world_[index].object.get());
+  if (!ignored_parts_.empty()) world_manager_->update();
   ignored_parts_.clear();
   std::fill(finger_contacts_allowed_.begin(), finger_contacts_allowed_.end(), 0);
 }
