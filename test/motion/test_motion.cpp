@@ -35,6 +35,20 @@ class KitchenMotion : public ::testing::Test {
     }
   }
 
+  // Out in the open, with the arm at `q`, the mirror's cup moved to the hand
+  // and attached to it; the hand's pose.
+  Eigen::Isometry3d holdTheCupInTheOpen(const Eigen::VectorXd& q) {
+    kinematics.setBase({-1.5, 0.0, 0.0});
+    kinematics.setArm(q);
+    const int cup = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
+    const int address = world.model()->jnt_qposadr[world.model()->body_jntadr[cup]];
+    const Eigen::Isometry3d hand = kinematics.handPose(q);
+    for (int i = 0; i < 3; ++i) kinematics.data()->qpos[address + i] = hand.translation()[i];
+    collisions->refreshWorld();
+    collisions->attach("cup_a");
+    return hand;
+  }
+
   // Every configuration along the path, 0.005 rad of joint motion apart, is
   // free of the true (uninflated) geometry.
   bool pathIsFree(const std::vector<Eigen::VectorXd>& path) {
@@ -182,17 +196,8 @@ TEST_F(KitchenMotion, TheArmsLinksAreCheckedApartFromTheHand) {
 }
 
 TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
-  kinematics.setBase({-1.5, 0.0, 0.0});
-  collisions->refreshWorld();
   const Eigen::VectorXd q = kinematics.restPosture();
-  kinematics.setArm(q);
-  // Hold the cup where the hand is: move the mirror's cup there first.
-  const int cup = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
-  const int address = world.model()->jnt_qposadr[world.model()->body_jntadr[cup]];
-  const Eigen::Isometry3d hand = kinematics.handPose(q);
-  for (int i = 0; i < 3; ++i) kinematics.data()->qpos[address + i] = hand.translation()[i];
-  collisions->refreshWorld();
-  collisions->attach("cup_a");
+  holdTheCupInTheOpen(q);
   EXPECT_EQ(collisions->held(), "cup_a");
   EXPECT_FALSE(collisions->armInCollision(q)) << "the held cup collides with the hand holding it";
   kinematics.setBase({0.45, -0.69, 0.0});  // the held cup now swings through the counter's objects
@@ -210,15 +215,8 @@ TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
 // spot holds the held object itself: it must stay with the hand, not be
 // taken out of the world a second time (FCL's tree would be corrupted).
 TEST_F(KitchenMotion, AGraspZoneAroundTheHeldObjectLeavesItWithTheHand) {
-  kinematics.setBase({-1.5, 0.0, 0.0});
   const Eigen::VectorXd q = kinematics.restPosture();
-  kinematics.setArm(q);
-  const int cup = mj_name2id(world.model(), mjOBJ_BODY, "cup_a");
-  const int address = world.model()->jnt_qposadr[world.model()->body_jntadr[cup]];
-  const Eigen::Isometry3d hand = kinematics.handPose(q);
-  for (int i = 0; i < 3; ++i) kinematics.data()->qpos[address + i] = hand.translation()[i];
-  collisions->refreshWorld();
-  collisions->attach("cup_a");
+  const Eigen::Isometry3d hand = holdTheCupInTheOpen(q);
   for (int round = 0; round < 3; ++round) {
     collisions->ignoreObjectsIn(hand.translation(), Eigen::Vector3d(0.1, 0.1, 0.1));
     EXPECT_FALSE(collisions->armInCollision(q));
