@@ -308,24 +308,6 @@ TEST(Grasps, AWideVesselIsHeldByItsRimWithDistinctDownwardHands) {
   }
 }
 
-// Leaning along a narrow rim, the open inner finger would come down onto
-// the wall before it is inside: a mug's rim is pinched from higher up than a pot's.
-TEST(Grasps, ANarrowRimIsApproachedSteeperThanAWideOne) {
-  const auto steepest = [](double radius, double wall) {
-    core::ObjectEvidence vessel;
-    vessel.position = {1.0, -0.45, 0.97};
-    vessel.extents.length = vessel.extents.width = core::Quantity{2 * radius, 0.001};
-    vessel.extents.height = core::Quantity{0.095, 0.001};
-    vessel.cavity.opening = core::Quantity{2 * (radius - wall), 0.001};
-    double flattest = -1;  // the approach's highest z: the most leaning candidate
-    for (const Grasp& grasp : graspsFor(vessel, Eigen::Vector2d(0.4, -0.45), GraspSettings{}))
-      flattest = std::max(flattest, grasp.hand.linear().col(0).z());
-    return flattest;
-  };
-  EXPECT_LT(steepest(0.046, 0.004), -std::cos(0.6)) << "a mug's rim is approached leaning 0.8 rad or more";
-  EXPECT_GT(steepest(0.11, 0.004), -std::cos(0.7)) << "a pot's rim is no longer approached leaning";
-}
-
 // Held near the robot's end and leaning away from the robot, a stick turned
 // end down has the hand above it, pointing down towards the free end.
 TEST(Grasps, AStickIsHeldFirstNearTheRobotsEndLeaningTowardsTheOther) {

@@ -27,8 +27,6 @@ constexpr double kMaxInwardPitch = 0.5;
 constexpr double kElongated = 3.0;     // length over width beyond which an object is held near an end
 constexpr double kMinWall = 0.004;     // rims thinner than this are pinched as if this thick
 constexpr int kRimGrasps = 6;          // around the rim, nearest first
-constexpr double kWallClearance = 0.01;  // metres the inner finger keeps above the wall on the way in
-constexpr double kPathStep = 0.005;      // between the points of that way checked
 
 // A hand coming down, leaning by `pitch` towards `lean` (horizontal), its
 // fingers closing along `closing` made square to the approach.
@@ -64,22 +62,6 @@ void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
     }
 }
 
-// Whether the inner finger's lowest point, coming in along `approach` to
-// its place `inner_pad` (the preshaped fingers' inner pad, inside the rim),
-// stays `kWallClearance` above the rim wherever it passes over the wall
-// between radii `inner` and `outer`: leaning across a narrow vessel, it
-// would run into the wall on the way down.
-bool innerPadClearsWall(const Eigen::Vector3d& centre, const Eigen::Vector3d& inner_pad, const Eigen::Vector3d& approach,
-                        double inner, double outer, double depth_below_rim, double travel) {
-  for (double t = 0; t <= travel; t += kPathStep) {
-    const Eigen::Vector3d at = inner_pad - t * approach;
-    const double radius = std::hypot(at.x() - centre.x(), at.y() - centre.y());
-    const double above_rim = t * -approach.z() - depth_below_rim;
-    if (radius > inner && radius < outer && above_rim < kWallClearance) return false;
-  }
-  return true;
-}
-
 void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
                   std::vector<Grasp>& grasps) {
   const double outer = object.extents.length->value / 2, inner = object.cavity.opening->value / 2;
@@ -97,13 +79,8 @@ void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
     for (double pitch : kPitches)
       for (const Eigen::Vector3d& lean : {along_rim, Eigen::Vector3d(-along_rim), Eigen::Vector3d(-radial)}) {
         if (pitch == 0.0 && lean != along_rim) continue;  // straight down, every lean is the same hand
-        if (lean.dot(radial) <= -0.5 && pitch > kMaxInwardPitch) continue;
-        const Eigen::Isometry3d hand = downwardHand(at, lean, radial, pitch);
-        const Eigen::Vector3d approach = hand.linear().col(0);
-        const Eigen::Vector3d inner_pad = at - (wall + s.preshape_clearance) / 2 * radial;
-        const double pad_below_rim = top - at.z() + s.finger_tip * std::cos(pitch) + s.pad_half_height * std::sin(pitch);
-        if (innerPadClearsWall(centre, inner_pad, approach, inner, outer, pad_below_rim, s.approach))
-          grasps.push_back(withPregrasp(hand, wall, s.approach));
+        if (lean.dot(radial) > -0.5 || pitch <= kMaxInwardPitch)
+          grasps.push_back(withPregrasp(downwardHand(at, lean, radial, pitch), wall, s.approach));
       }
   }
 }

@@ -3,8 +3,7 @@
 // measured), never from the simulator: a side grasp across the body for
 // objects the fingers span, a top grasp across the narrow axis (near the
 // robot's end of an elongated object first, so that most of it hangs free),
-// and for open vessels too wide to span, top grasps pinching the rim's wall
-// whose inner finger passes over the wall on the way in.
+// and for open vessels too wide to span, top grasps pinching the rim's wall.
 #include <Eigen/Geometry>
 #include <vector>
 
