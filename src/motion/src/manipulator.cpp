@@ -96,10 +96,14 @@ void Manipulator::phase(const std::string& name) const {
   if (phase_) phase_(name);
 }
 
+// The seed of IK attempt `attempt`: `first`, the rest posture, then random ones.
+Eigen::VectorXd Manipulator::ikSeed(int attempt, const Eigen::VectorXd& first) {
+  return attempt == 0 ? first : attempt == 1 ? kinematics_->restPosture() : kinematics_->randomArm(rng_);
+}
+
 std::optional<Eigen::VectorXd> Manipulator::freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed) {
   for (int attempt = 0; attempt < kFreeIkAttempts; ++attempt) {
-    const Eigen::VectorXd start = attempt == 0 ? seed : attempt == 1 ? kinematics_->restPosture() : kinematics_->randomArm(rng_);
-    const auto q = kinematics_->solveIk(hand, start, settings_.ik, rng_);
+    const auto q = kinematics_->solveIk(hand, ikSeed(attempt, seed), settings_.ik, rng_);
     if (q && !collisions_->armInCollision(*q)) return q;
   }
   return std::nullopt;
@@ -439,8 +443,7 @@ Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const 
   // The arm's links clear at `to`, so that the straight motion may get there.
   std::optional<Eigen::VectorXd> end;
   for (int attempt = 0; attempt < kClearLinkIkAttempts && !end; ++attempt) {
-    const Eigen::VectorXd seed = attempt == 0 ? kinematics_->arm() : attempt == 1 ? kinematics_->restPosture() : kinematics_->randomArm(rng_);
-    end = kinematics_->solveIk(to, seed, settings_.ik, rng_);
+    end = kinematics_->solveIk(to, ikSeed(attempt, kinematics_->arm()), settings_.ik, rng_);
     if (end && !collisions_->armLinkContact(*end).first.empty()) end.reset();
   }
   if (!end) return moveArmToPose(from);

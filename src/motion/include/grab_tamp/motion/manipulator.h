@@ -132,6 +132,7 @@ class Manipulator {
   void sync();
   void phase(const std::string& name) const;
   // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.
+  Eigen::VectorXd ikSeed(int attempt, const Eigen::VectorXd& first);
   std::optional<Eigen::VectorXd> freeIk(const Eigen::Isometry3d& hand, const Eigen::VectorXd& seed);
   Eigen::VectorXd drivingPosture(const Eigen::VectorXd& arm) const;
   Eigen::VectorXd withinLimits(const Eigen::VectorXd& q) const;
