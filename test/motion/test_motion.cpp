@@ -195,6 +195,37 @@ TEST_F(KitchenMotion, TheArmsLinksAreCheckedApartFromTheHand) {
   EXPECT_FALSE(inHand(link)) << link << " touches " << other;
 }
 
+// Swung about near the counter's objects, the held cup comes within the
+// planning margin of something (inflated as the links are) where its true
+// geometry touches nothing.
+TEST_F(KitchenMotion, AHeldObjectKeepsThePlanningMarginAsTheLinksDo) {
+  holdTheCupInTheOpen(kinematics.restPosture());
+  CollisionWorld exact(kinematics, 0.0);
+  exact.attach("cup_a");
+  kinematics.setBase({0.25, -0.45, 0.0});
+  const auto touchesTheCup = [](const std::pair<std::string, std::string>& contact) {
+    return contact.first.rfind("cup_a", 0) == 0 || contact.second.rfind("cup_a", 0) == 0;
+  };
+  std::mt19937 rng(7);
+  bool within_margin = false;
+  for (int sample = 0; sample < 5000 && !within_margin; ++sample) {
+    const Eigen::VectorXd q = kinematics.randomArm(rng);
+    within_margin = collisions->armInCollision(q) && touchesTheCup(collisions->firstContact()) && !exact.armInCollision(q);
+  }
+  EXPECT_TRUE(within_margin) << "the held cup has no margin";
+}
+
+// A wrist bent onto the forearm blocks a straight motion as a link in the counter does.
+TEST_F(KitchenMotion, AnArmTouchingItselfIsALinkContact) {
+  std::mt19937 rng(5);
+  Eigen::VectorXd q = kinematics.randomArm(rng);
+  for (int attempt = 0; attempt < 500 && !collisions->armTouchesItself(q); ++attempt) q = kinematics.randomArm(rng);
+  ASSERT_TRUE(collisions->armTouchesItself(q));
+  const auto [link, other] = collisions->armLinkContact(q);
+  EXPECT_FALSE(link.empty());
+  EXPECT_FALSE(other.empty());
+}
+
 TEST_F(KitchenMotion, AHeldObjectMovesWithTheHandAndCollidesWithTheWorld) {
   const Eigen::VectorXd q = kinematics.restPosture();
   holdTheCupInTheOpen(q);

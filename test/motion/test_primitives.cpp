@@ -56,6 +56,21 @@ TEST_F(KitchenPrimitives, PouringThePitcherIntoTheCupGivesTheCupWater) {
   EXPECT_TRUE(world.held().empty());
 }
 
+// The coffee jar stands 25 cm beside the wide bowl: the pot, carried to the
+// pour and tilted there, passes it with the planning margin, not at a hair's
+// distance the arm's tracking error closes.
+TEST_F(KitchenPrimitives, PouringThePotIntoTheWideBowlLeavesTheJarBesideItWhereItWas) {
+  ActionExecutor run = executor();
+  const std::string pot = perceivedNear(run.belief(), "pot", 1.2, -0.6);
+  const std::string bowl = perceivedNear(run.belief(), "bowl", 1.0, 0.05);
+  const int jar = mj_name2id(world.model(), mjOBJ_BODY, "coffee_jar_1");
+  const Eigen::Vector3d jar_before = Eigen::Map<const Eigen::Vector3d>(world.data()->xpos + 3 * jar);
+  expectSucceeded(run.execute("pour", {pot, "soup", bowl, "countertop", "countertop"}));
+  EXPECT_TRUE(process.state("bowl_wide").contents.count("soup"));
+  const Eigen::Vector3d jar_after = Eigen::Map<const Eigen::Vector3d>(world.data()->xpos + 3 * jar);
+  EXPECT_LT((jar_after - jar_before).norm(), 0.005) << "the jar moved to " << jar_after.transpose();
+}
+
 TEST_F(KitchenPrimitives, StirringTheCupWithTheStirrerFromTheDrawerStirsIt) {
   ActionExecutor run = executor();
   const std::string stirrer = perceivedNear(run.belief(), "stirrer", 0.79, -0.5);

@@ -79,7 +79,7 @@ bool stopAtFirstContact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void
 }  // namespace
 
 CollisionWorld::CollisionWorld(KinematicModel& kinematics, double margin)
-    : kinematics_(kinematics), world_manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
+    : kinematics_(kinematics), world_manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()), margin_(margin) {
   const mjModel* m = kinematics.model();
   const int root = mj_name2id(m, mjOBJ_BODY, kinematics.robot().root_body.c_str());
   if (root < 0) throw MotionError("the model has no body '" + kinematics.robot().root_body + "'");
@@ -136,10 +136,9 @@ void CollisionWorld::placeRobot() {
   }
   if (held_body_ < 0) return;
   const fcl::Transform3d hand = bodyPose(d, hand_body_);
-  for (size_t i = 0; i < held_parts_.size(); ++i) {
-    auto& object = world_[held_parts_[i]].object;
-    object->setTransform(hand * hand_to_held_ * held_geom_offsets_[i]);
-    object->computeAABB();
+  for (auto& part : held_parts_) {
+    part.inflated.object->setTransform(hand * hand_to_held_ * part.offset);
+    part.inflated.object->computeAABB();
   }
 }
 
@@ -159,7 +158,7 @@ std::pair<std::string, std::string> CollisionWorld::armLinkContact(const Eigen::
   kinematics_.setArm(q);
   placeRobot();
   std::pair<int, int> contact{-1, -1};
-  return touchesWorld(&contact, false) ? namesOf(contact) : std::pair<std::string, std::string>{};
+  return touchesWorld(&contact, false) || touchesItself(&contact) ? namesOf(contact) : std::pair<std::string, std::string>{};
 }
 
 std::pair<std::string, std::string> CollisionWorld::namesOf(const std::pair<int, int>& contact) const {
@@ -196,7 +195,7 @@ bool CollisionWorld::collides(std::pair<int, int>* contact) {
 bool CollisionWorld::touchesWorld(std::pair<int, int>* contact, bool hand_too) {
   const auto touches = [&](const Part& part) {
     ContactSearch search;
-    if (isFinger(part)) search.allowed = &finger_contacts_allowed_;
+    if (isFinger(part) || part.body == held_body_) search.allowed = &finger_contacts_allowed_;
     world_manager_->collide(part.object.get(), &search, stopAtFirstContact);
     if (search.found && contact) {
       const int a = geomOf(search.first), b = geomOf(search.second);
@@ -208,8 +207,8 @@ bool CollisionWorld::touchesWorld(std::pair<int, int>* contact, bool hand_too) {
   for (const auto& part : robot_)
     if ((hand_too || (inSubtree(m, part.body, arm_body_) && !inSubtree(m, part.body, hand_body_))) && touches(part)) return true;
   if (!hand_too) return false;
-  for (size_t index : held_parts_)  // what the hand carries moves with the robot
-    if (touches(world_[index])) return true;
+  for (const auto& part : held_parts_)  // what the hand carries moves with the robot
+    if (touches(part.inflated)) return true;
   return false;
 }
 
@@ -255,12 +254,13 @@ void CollisionWorld::attach(const std::string& object) {
   const fcl::Transform3d held = bodyPose(d, body);
   hand_to_held_ = bodyPose(d, hand_body_).inverse() * held;
   held_parts_.clear();
-  held_geom_offsets_.clear();
   for (size_t i = 0; i < world_.size(); ++i)
     if (world_[i].body == body) {
-      held_parts_.push_back(i);
-      held_geom_offsets_.push_back(held.inverse() * poseOf(d, world_[i].geom));
-      world_manager_->unregisterObject(world_[i].object.get());  // it moves with the hand, not with the world
+      const Part& part = world_[i];
+      Part inflated{part.geom, part.body, std::make_shared<fcl::CollisionObjectd>(shapeOf(m, part.geom, margin_))};
+      inflated.object->setUserData(part.object->getUserData());
+      held_parts_.push_back({i, inflated, held.inverse() * poseOf(d, part.geom)});
+      world_manager_->unregisterObject(part.object.get());  // it moves with the hand, not with the world
     }
   world_manager_->update();
   held_body_ = body;
@@ -269,11 +269,10 @@ void CollisionWorld::attach(const std::string& object) {
 
 void CollisionWorld::detach() {
   restoreIgnored();
-  for (size_t index : held_parts_) world_manager_->registerObject(world_[index].object.get());
+  for (const auto& part : held_parts_) world_manager_->registerObject(world_[part.index].object.get());
   held_body_ = -1;
   held_name_.clear();
   held_parts_.clear();
-  held_geom_offsets_.clear();
   refreshWorld();
 }
 

@@ -5,7 +5,9 @@
 // margin) are checked against the world's and against each other, except
 // pairs in one body, in adjacent, sibling or grandparent and grandchild
 // bodies (the wrist's short links), or touching at the rest posture.
-// A held object moves with the hand and is checked against the world.
+// A held object moves with the hand and is checked against the world,
+// inflated by the same margin: what the hand carries swings with the arm's
+// tracking error as the links do, and the light objects it passes get knocked.
 #include <fcl/fcl.h>
 
 #include <memory>
@@ -34,17 +36,19 @@ class CollisionWorld {
   // The geom names of the first colliding pair, for a reason; empty when free.
   std::pair<std::string, std::string> firstContact();
   // The first pair in which one of the arm's links short of the hand (those
-  // the arm joints move) touches the world at `q`; empty when none does. The
-  // hand, its fingers and what they hold are left out: they go where a motion
-  // is meant to touch, such as a stick into a vessel. So are the base and
-  // torso, which an arm motion does not move. Updates the mirror's arm.
+  // the arm joints move) touches the world at `q`, or the robot touches
+  // itself; empty when none does. The hand, its fingers and what they hold
+  // are left out against the world: they go where a motion is meant to
+  // touch, such as a stick into a vessel. So are the base and torso, which
+  // an arm motion does not move. Updates the mirror's arm.
   std::pair<std::string, std::string> armLinkContact(const Eigen::VectorXd& q);
 
   // Leaves out of the world the free objects whose origin lies in the box
   // around `centre` (half extents, world axes): the object perception saw
   // there, about to be grasped, which the fingers must reach around. The
-  // fingers may also touch what reaches into the box, such as the drawer
-  // floor under a spoon, as closing fingers do. attach() or detach() ends it.
+  // fingers and what they hold may also touch what reaches into the box,
+  // such as the drawer floor under a spoon or the counter an object is put
+  // down on, as closing fingers and a release do. attach() or detach() ends it.
   void ignoreObjectsIn(const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extents);
   // Counts everything again.
   void stopIgnoring() { restoreIgnored(); }
@@ -60,6 +64,14 @@ class CollisionWorld {
     std::shared_ptr<fcl::CollisionObjectd> object;
   };
 
+  // One geom of the held object: its index in world_, a copy inflated by the
+  // margin that moves with the hand, and its pose in the object's frame.
+  struct HeldPart {
+    size_t index;
+    Part inflated;
+    fcl::Transform3d offset;
+  };
+
   void placeRobot();
   void restoreIgnored();
   bool isFinger(const Part& part) const;
@@ -72,8 +84,8 @@ class CollisionWorld {
   std::vector<Part> robot_, world_;
   std::unique_ptr<fcl::BroadPhaseCollisionManagerd> world_manager_;
   std::vector<std::pair<size_t, size_t>> self_pairs_;  // indices into robot_
-  std::vector<size_t> held_parts_;                     // indices into world_ of the held object's geoms
-  std::vector<fcl::Transform3d> held_geom_offsets_;    // each of them in the held object's frame
+  std::vector<HeldPart> held_parts_;
+  double margin_;
   std::string held_name_;
   std::vector<size_t> ignored_parts_;
   std::vector<char> finger_contacts_allowed_;  // per geom, while a grasp is under way
