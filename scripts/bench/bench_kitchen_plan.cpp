@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
     const auto wall_start = Clock::now();
     const motion::Outcome outcome = executor.execute(step.action, step.args);
     const double step_sim = world.data()->time - sim_start, step_wall = secondsSince(wall_start);
+    std::fprintf(stderr, "  %.1f s: step ends%s\n", world.data()->time, disturbances.noticedMoves().c_str());
     simulated += step_sim, wall += step_wall;
     std::printf("| %d | %s | %s | %.1f | %.2f |\n", ++executed, planning::toString(step).c_str(),
                 outcome ? "done" : (std::string(motion::toString(outcome.failure)) + ": " + outcome.detail).c_str(), step_sim,

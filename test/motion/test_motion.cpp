@@ -321,7 +321,8 @@ TEST_F(KitchenMotion, TheBasePlansAroundTheCounter) {
   EXPECT_EQ(planner.planBase({1.2, 0.0, 0.0}, BaseBounds{}).status, PlanStatus::GoalInCollision);  // inside the counter
 }
 
-// A pot too wide to span is held by its rim, each candidate a different hand.
+// A pot too wide to span is held by its rim, each candidate a different
+// hand, come down on from straight above whatever its lean.
 TEST(Grasps, AWideVesselIsHeldByItsRimWithDistinctDownwardHands) {
   core::ObjectEvidence pot;
   pot.position = {1.2, -0.6, 1.0};
@@ -334,6 +335,9 @@ TEST(Grasps, AWideVesselIsHeldByItsRimWithDistinctDownwardHands) {
     const Eigen::Vector3d at = grasps[i].hand.translation();
     EXPECT_NEAR(std::hypot(at.x() - 1.2, at.y() + 0.6), 0.108, 0.002) << "candidate " << i << " is not on the rim";
     EXPECT_LT(grasps[i].hand.linear().col(0).z(), 0.0) << "candidate " << i << " does not come down";
+    const Eigen::Vector3d way_in = grasps[i].hand.translation() - grasps[i].pregrasp.translation();
+    EXPECT_TRUE(way_in.isApprox(Eigen::Vector3d(0, 0, -GraspSettings{}.approach), 1e-9)) << "candidate " << i << ": " << way_in.transpose();
+    EXPECT_TRUE(grasps[i].pregrasp.linear().isApprox(grasps[i].hand.linear())) << "candidate " << i << " turns on the way in";
     for (size_t j = 0; j < i; ++j)
       EXPECT_FALSE(grasps[i].hand.isApprox(grasps[j].hand, 1e-6)) << "candidates " << j << " and " << i << " are one hand";
   }

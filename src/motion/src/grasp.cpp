@@ -22,6 +22,15 @@ Grasp withPregrasp(const Eigen::Isometry3d& hand, double width, double approach)
   return grasp;
 }
 
+// A rim is come down on straight from above, however the hand leans: along
+// a leaning approach, the inner finger would cross the wall's top on its way
+// in, and on a narrow vessel it does so barely above it.
+Grasp withPregraspAbove(const Eigen::Isometry3d& hand, double width, double approach) {
+  Grasp grasp{hand, hand, width};
+  grasp.pregrasp.translation().z() += approach;
+  return grasp;
+}
+
 const double kPitches[] = {0.8, 0.5, 1.1, 0.0};  // radians from straight down a top grasp leans towards its far side
 constexpr double kMaxInwardPitch = 0.5;
 constexpr double kElongated = 3.0;     // length over width beyond which an object is held near an end
@@ -80,7 +89,7 @@ void addRimGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
       for (const Eigen::Vector3d& lean : {along_rim, Eigen::Vector3d(-along_rim), Eigen::Vector3d(-radial)}) {
         if (pitch == 0.0 && lean != along_rim) continue;  // straight down, every lean is the same hand
         if (lean.dot(radial) > -0.5 || pitch <= kMaxInwardPitch)
-          grasps.push_back(withPregrasp(downwardHand(at, lean, radial, pitch), wall, s.approach));
+          grasps.push_back(withPregraspAbove(downwardHand(at, lean, radial, pitch), wall, s.approach));
       }
   }
 }

@@ -437,19 +437,20 @@ IkSettings Manipulator::continuousIk() const {
 
 Outcome Manipulator::moveArmBeforeStraight(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
   sync();
-  // The configuration at `from` is solved from one at `to` (which may touch
-  // what the hand reaches for): the straight motion between them then stays
-  // in one branch of the arm's solutions.
-  // The arm's links clear at `to`, so that the straight motion may get there.
-  std::optional<Eigen::VectorXd> end;
-  for (int attempt = 0; attempt < kClearLinkIkAttempts && !end; ++attempt) {
-    end = kinematics_->solveIk(to, ikSeed(attempt, kinematics_->arm()), settings_.ik, rng_);
-    if (end && !collisions_->armLinkContact(*end).first.empty()) end.reset();
+  // The arm's links clear at `to`, so that the straight motion may get there;
+  // the configuration at `from` solved from that one, so that the motion
+  // stays in one branch of the arm's solutions, and the steps between them
+  // tried before the arm goes: a joint limit on the way breaks the branch.
+  const Eigen::VectorXd now = kinematics_->arm();
+  for (int attempt = 0; attempt < kClearLinkIkAttempts; ++attempt) {
+    const auto end = kinematics_->solveIk(to, ikSeed(attempt, now), settings_.ik, rng_);
+    if (!end || !collisions_->armLinkContact(*end).first.empty()) continue;
+    const auto start = kinematics_->solveIk(from, *end, continuousIk(), rng_);
+    if (!start || collisions_->armInCollision(*start)) continue;
+    std::vector<Eigen::VectorXd> steps{*start};
+    if (straightSteps(to, Way::Unchecked, steps)) return moveArmDirect(*start);
   }
-  if (!end) return moveArmToPose(from);
-  const auto start = kinematics_->solveIk(from, *end, continuousIk(), rng_);
-  if (!start || collisions_->armInCollision(*start)) return moveArmToPose(from);
-  return moveArmDirect(*start);
+  return moveArmToPose(from);
 }
 
 Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to, Way way) {
@@ -458,6 +459,20 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to, Way way) {
   // Starting within the margin of something (a drawer's front over the
   // forearm), no step can be judged by the check.
   if (way != Way::Unchecked && !collisions_->armLinkContact(waypoints.front()).first.empty()) way = Way::Unchecked;
+  if (Outcome steps = straightSteps(to, way, waypoints); !steps) return steps;
+  last_straight_ = waypoints;
+  return followArmPath(waypoints, 0.5);
+}
+
+Outcome Manipulator::retraceStroke() {
+  if (last_straight_.size() < 2) return failed(Failure::PreconditionNotMet, "no straight hand motion to retrace");
+  sync();
+  std::vector<Eigen::VectorXd> back(last_straight_.rbegin(), last_straight_.rend());
+  back.front() = kinematics_->arm();  // from where the arm stands, a little off the end it was sent to
+  return followArmPath(back, 0.5);
+}
+
+Outcome Manipulator::straightSteps(const Eigen::Isometry3d& to, Way way, std::vector<Eigen::VectorXd>& waypoints) {
   const Eigen::Isometry3d from = kinematics_->handPose(waypoints.back());
   const double length = (to.translation() - from.translation()).norm();
   const double angle = Eigen::AngleAxisd(to.linear() * from.linear().transpose()).angle();
@@ -480,7 +495,7 @@ Outcome Manipulator::moveHandStraight(const Eigen::Isometry3d& to, Way way) {
       }
     waypoints.push_back(*q);
   }
-  return followArmPath(waypoints, 0.5);
+  return {};
 }
 
 Outcome Manipulator::standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading, size_t ik_only_from) {
@@ -552,6 +567,7 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     held_height_ = grasp.hand.translation().z() - (object.position[2] - object.extents.height->value / 2);
     grasp_hand_ = grasp.hand;
     hand_in_object_ = heldPoseAtGrasp().inverse() * grasp.hand;
+    way_in_ = grasp.hand.linear().transpose() * (grasp.hand.translation() - grasp.pregrasp.translation()).normalized();
     phase("lift");
     const Outcome up = moveHandStraight(lifted);
     if (up) {
@@ -625,13 +641,19 @@ Outcome Manipulator::release(double distance) {
   held_.clear();
   carry_posture_.reset();
   sync();
-  Eigen::Isometry3d back = kinematics_->handPose(kinematics_->arm());
-  back.translation() -= distance * back.linear().col(0);
+  const Eigen::Isometry3d hand = kinematics_->handPose(kinematics_->arm());
+  std::vector<Eigen::Isometry3d> outs{hand, hand};
+  outs[0].translation() -= distance * (hand.linear() * way_in_);  // back the way the grasp came in
+  outs[1].translation().z() += distance;                           // up, where that leaves the arm's reach
   phase("retreat");
-  // Straight back as far as the arm's links stay clear; where the first
-  // step already leaves the arm's reach or touches, around it.
-  const Outcome retreated = moveHandStraight(back, Way::UntilBlocked);
-  return retreated || !retreated.anotherPoseMayDo() ? retreated : moveArmToPose(back);
+  // Straight out as far as the arm's links stay clear; where the first step
+  // of each way already leaves the arm's reach or touches, around it.
+  Outcome retreated;
+  for (const Eigen::Isometry3d& out : outs)
+    if (retreated = moveHandStraight(out, Way::UntilBlocked); retreated || !retreated.anotherPoseMayDo()) return retreated;
+  for (const Eigen::Isometry3d& out : outs)
+    if (retreated = moveArmToPose(out); retreated || !retreated.anotherPoseMayDo()) return retreated;
+  return retreated;
 }
 
 Outcome Manipulator::carry(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& also_reachable) {

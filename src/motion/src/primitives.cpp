@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "grab_tamp/core/text.h"
 #include "grab_tamp/motion/motion_error.h"
@@ -15,6 +16,9 @@ using core::numberInRange;
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
 constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
 constexpr double kSpotClearance = 0.02;
+// Radians a stick in a vessel may lean from vertical, towards the hand's
+// side or away: a stand that reaches the floor upright may be missing.
+const std::vector<double> kVesselLeans{0.0, -0.3, 0.3};
 
 Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
 
@@ -65,30 +69,42 @@ Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
 // `points`, turned about the vertical so that the hand's approach points
 // along `heading`: a hand holding a stick upright from the side. How far the
 // approach tilts from level is the grasp's: held near its upper end, leaning
-// towards the free end, the hand comes from above.
+// towards the free end, the hand comes from above. Leaning by `lean` about
+// the horizontal square to the heading, the stick's upper end goes along the
+// heading (lean > 0, the hand steeper) or back (lean < 0, the hand more level).
 std::vector<Eigen::Isometry3d> endDownPoses(const Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points,
-                                            double heading) {
+                                            double heading, double lean) {
   const Eigen::Vector3d end = freeEnd(manipulator);
   const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(end.normalized(), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d approach = down * manipulator.handInObject().linear().col(0);
-  const Eigen::Matrix3d rotation = yawRotation(heading - std::atan2(approach.y(), approach.x())) * down;
+  const Eigen::Vector3d square = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0));
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(lean, square).toRotationMatrix() *
+                                   yawRotation(heading - std::atan2(approach.y(), approach.x())) * down;
   std::vector<Eigen::Isometry3d> poses;
   for (const auto& point : points) poses.push_back(poseAt(rotation, point - rotation * end));
   return poses;
 }
 
+// What a primitive does once the held object's end is over its target, from the poses chosen.
+using FromEndDown = std::function<Outcome(const std::vector<Eigen::Isometry3d>& chosen)>;
+
 // Carries the held object's free end to the first point from the first
-// heading that reaches every point, the robot's way first.
-Outcome carryEndDown(Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points,
-                     std::vector<Eigen::Isometry3d>& chosen) {
+// heading that reaches every point, the robot's way first, upright first and
+// then at each of `leans`; then does `then` from there. Where `then` fails
+// before anything moved the held object further, the next heading is tried.
+Outcome carryEndDown(Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points, const std::vector<double>& leans,
+                     const FromEndDown& then) {
   const Eigen::Vector3d from = manipulator.heldPoseAtGrasp().translation();
   const double first = headingTo(from, points.front());
   Outcome outcome = failed(Failure::IkFailure, "no heading reaches the held object's end to its target");
-  for (int k = 0; k < kDirections; ++k) {
-    chosen = endDownPoses(manipulator, points, first + (k % 2 ? 1 : -1) * ((k + 1) / 2) * (2 * M_PI / kDirections));
-    outcome = manipulator.carry({chosen.front()}, {chosen.begin() + 1, chosen.end()});
-    if (outcome || !outcome.anotherPoseMayDo()) return outcome;
-  }
+  for (const double lean : leans)
+    for (int k = 0; k < kDirections; ++k) {
+      const double heading = first + (k % 2 ? 1 : -1) * ((k + 1) / 2) * (2 * M_PI / kDirections);
+      const std::vector<Eigen::Isometry3d> chosen = endDownPoses(manipulator, points, heading, lean);
+      outcome = manipulator.carry({chosen.front()}, {chosen.begin() + 1, chosen.end()});
+      if (outcome) outcome = then(chosen);
+      if (outcome || !outcome.anotherPoseMayDo()) return outcome;
+    }
   return outcome;
 }
 
@@ -236,20 +252,23 @@ class IntoVessel : public Primitive {
     // A stir must reach the floor; an insertion goes as deep as the arm
     // clears the rim, and at least insert_depth: let go, the end drops to the floor.
     const Eigen::Vector3d deep_enough = stir_ ? floor : rim - Eigen::Vector3d(0, 0, std::min(depth, context.settings.insert_depth));
-    std::vector<Eigen::Isometry3d> poses;
-    if (Outcome over = carryEndDown(m, {above, deep_enough}, poses); !over) return over;
-    const Eigen::Isometry3d hover = poses.front();
-    const int strokes = stir_ ? context.settings.stir_strokes : 1;
     // A stir goes all the way down: the stand and the arm's configuration
     // were chosen with the arm's links clear at the floor.
     const Manipulator::Way way = stir_ ? Manipulator::Way::Unchecked : Manipulator::Way::UntilBlocked;
-    const Eigen::Isometry3d bottom = poseAt(hover.linear(), floor - hover.linear() * freeEnd(m));
-    // Planned to the hover, the arm may stand where the way down touches: from another configuration there.
-    if (const Outcome ready = m.readyForStroke(hover, bottom); !ready) return ready;
-    for (int stroke = 0; stroke < strokes; ++stroke) {
+    Eigen::Isometry3d hover, bottom;
+    const auto firstStroke = [&](const std::vector<Eigen::Isometry3d>& chosen) {
+      hover = chosen.front();
+      bottom = poseAt(hover.linear(), floor - hover.linear() * freeEnd(m));
+      // Planned to the hover, the arm may stand where the way down touches: from another configuration there.
+      const Outcome ready = m.readyForStroke(hover, bottom);
+      return ready ? m.stroke(bottom, way) : ready;
+    };
+    if (Outcome in = carryEndDown(m, {above, deep_enough}, kVesselLeans, firstStroke); !in) return in;
+    // Up the way it went down: at the floor, the contact may have pushed the arm off the stroke.
+    for (int stroke = 0; stir_ && stroke < context.settings.stir_strokes; ++stroke) {
+      if (Outcome up = m.retraceStroke(); !up) return up;
+      if (stroke + 1 == context.settings.stir_strokes) break;
       if (Outcome down = m.stroke(bottom, way); !down) return down;
-      if (!stir_) break;
-      if (Outcome up = m.stroke(hover); !up) return up;
     }
     if (stir_) return believeReleased(m.placeBack(), *args.object, m);
     const Outcome released = m.release(context.settings.hover);
@@ -270,11 +289,13 @@ class Fasten : public Primitive {
     Manipulator& m = context.manipulator;
     if (Outcome held = holding(*args.object, m); !held) return held;
     const Eigen::Vector3d head = rimOf(*args.target);
-    std::vector<Eigen::Isometry3d> poses;
-    if (Outcome over = carryEndDown(m, {head + Eigen::Vector3d(0, 0, context.settings.hover), head}, poses); !over)
-      return over;
-    const Eigen::Isometry3d on = poseAt(poses.front().linear(), head - poses.front().linear() * freeEnd(m));
-    if (Outcome down = m.stroke(on); !down) return down;
+    Eigen::Isometry3d on;
+    const auto ontoTheHead = [&](const std::vector<Eigen::Isometry3d>& chosen) {
+      on = poseAt(chosen.front().linear(), head - chosen.front().linear() * freeEnd(m));
+      return m.stroke(on);
+    };
+    if (Outcome down = carryEndDown(m, {head + Eigen::Vector3d(0, 0, context.settings.hover), head}, {0.0}, ontoTheHead); !down)
+      return down;
     const Eigen::Matrix3d turned =
         Eigen::AngleAxisd(context.settings.fasten_turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * on.linear();
     if (Outcome turn = m.stroke(poseAt(turned, head - turned * freeEnd(m))); !turn) return turn;

@@ -13,7 +13,7 @@ namespace grab_tamp::motion {
 
 struct Grasp {
   Eigen::Isometry3d hand;      // the hand site's pose at the grasp (x: approach direction, y: finger closing axis)
-  Eigen::Isometry3d pregrasp;  // `approach` metres back along the approach
+  Eigen::Isometry3d pregrasp;  // `approach` metres back along the approach, or above a rim grasp
   double width = 0;            // the width the fingers close across
 };
 

@@ -106,10 +106,12 @@ class Manipulator {
   // Straight hand motion that takes the held object to `pose`, where the
   // hand and the object may touch: the stroke of a stirrer to a vessel's floor.
   Outcome stroke(const Eigen::Isometry3d& pose, Way way = Way::Checked);
+  // Back along the last straight hand motion in joint space, the way it went.
+  Outcome retraceStroke();
   // Takes the held object to `from` in an arm configuration from which a
   // stroke to `to` keeps the arm's links clear, where one exists.
   Outcome readyForStroke(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
-  // Opens the fingers where the hand is and backs off `distance` along the approach.
+  // Opens the fingers where the hand is and backs off `distance` the way the grasp came in (or up).
   Outcome release(double distance);
   // Drives a region's articulation with the hand at `front` (a point the
   // hand reaches horizontally, away from the base).
@@ -164,6 +166,9 @@ class Manipulator {
   Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
                         size_t ik_only_from = std::numeric_limits<size_t>::max());
   Outcome followArmPath(const std::vector<Eigen::VectorXd>& waypoints, double speed_fraction);
+  // The IK steps of moveHandStraight from `start` (appended to `waypoints`,
+  // which hold it), nothing moved; fails where it would.
+  Outcome straightSteps(const Eigen::Isometry3d& to, Way way, std::vector<Eigen::VectorXd>& waypoints);
 
   MotionSettings settings_;
   GraspSettings grasps_;
@@ -177,6 +182,8 @@ class Manipulator {
   double held_height_ = 0;       // from the object's bottom to the hand site
   Eigen::Isometry3d grasp_hand_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d hand_in_object_ = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::VectorXd> last_straight_;  // the arm's steps of the last straight hand motion
+  Eigen::Vector3d way_in_ = Eigen::Vector3d::UnitX();  // the grasp's way in, in the hand's frame: a release backs out along it
   Eigen::Vector3d released_at_ = Eigen::Vector3d::Zero();
   std::function<void(const std::string&)> phase_;
   std::optional<Eigen::VectorXd> carry_posture_;  // how the arm holds what it carries while the base drives
