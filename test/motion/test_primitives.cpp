@@ -80,6 +80,18 @@ TEST_F(KitchenPrimitives, StirringTheCupWithTheStirrerFromTheDrawerStirsIt) {
   EXPECT_TRUE(world.held().empty());
 }
 
+// Depth seen from a few views is uncertain, as in a trial's mug (7.1 +- 2.1
+// cm of a true 8.5): a stroke to the floor as measured stops above the true one.
+TEST_F(KitchenPrimitives, AStirReachesTheFloorThatAnUncertainDepthUnderestimates) {
+  Belief belief = test::perceivedBelief(world, kKitchenLabels, 5);
+  const std::string stirrer = perceivedNear(belief, "stirrer", 0.79, -0.5);
+  const std::string cup = perceivedNear(belief, "cup", 1.0, -0.7);
+  belief.object(cup)->cavity.inner_depth = core::Quantity{0.07, 0.021};  // the cup's is 0.09
+  ActionExecutor run(manipulator, belief, primitives, "kitchen");
+  expectSucceeded(run.execute("stir", {stirrer, cup, "d1", "countertop"}));
+  EXPECT_TRUE(process.state("cup_a").stirred);
+}
+
 TEST_F(KitchenPrimitives, AServedBowlWithItsSpoonMeetsTheGoalAtItsPlace) {
   ActionExecutor run = executor();
   const std::string bowl = perceivedNear(run.belief(), "bowl", 1.0, -0.2);

@@ -19,6 +19,7 @@ constexpr double kSpotClearance = 0.02;
 // Radians a stick in a vessel may lean from vertical, towards the hand's
 // side or away: a stand that reaches the floor upright may be missing.
 const std::vector<double> kVesselLeans{0.0, -0.3, 0.3};
+constexpr double kThinnestBottom = 0.005;  // metres between a vessel's base and its inner floor, at least
 
 Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
 
@@ -236,6 +237,16 @@ class Pour : public Primitive {
   }
 };
 
+// How far below its rim a vessel's inner floor may lie: as deep as the
+// measured depth's uncertainty allows, short of the bottom. A stroke that
+// stops above the true floor stirs nothing; one sent a little deeper meets
+// the floor and stops there.
+double floorDepth(const core::ObjectEvidence& vessel) {
+  if (!vessel.cavity.inner_depth) return heightOf(vessel) * 0.8;
+  const core::Quantity& depth = *vessel.cavity.inner_depth;
+  return std::min(depth.value + depth.stddev, heightOf(vessel) - kThinnestBottom);
+}
+
 // Strokes (stir) or a single insertion (insert) of the held object's free
 // end into the target vessel, down to its inner floor.
 class IntoVessel : public Primitive {
@@ -246,7 +257,7 @@ class IntoVessel : public Primitive {
     if (Outcome held = holding(*args.object, m); !held) return held;
     const core::ObjectEvidence& vessel = *args.target;
     const Eigen::Vector3d rim = rimOf(vessel);
-    const double depth = vessel.cavity.inner_depth ? vessel.cavity.inner_depth->value : heightOf(vessel) * 0.8;
+    const double depth = floorDepth(vessel);
     const Eigen::Vector3d above = rim + Eigen::Vector3d(0, 0, context.settings.hover);
     const Eigen::Vector3d floor = rim - Eigen::Vector3d(0, 0, depth - context.settings.stir_above_floor);
     // A stir must reach the floor; an insertion goes as deep as the arm
