@@ -35,7 +35,9 @@ class KitchenPrimitives : public ::testing::Test {
     world.openRegion("D1");  // inspected, as the coordinator leaves it
   }
 
-  ActionExecutor executor() { return ActionExecutor(manipulator, test::perceivedBelief(world, kKitchenLabels, 5), primitives, "kitchen"); }
+  Belief perceived() { return test::perceivedBelief(world, kKitchenLabels, 5); }
+  ActionExecutor executor(Belief belief) { return ActionExecutor(manipulator, std::move(belief), primitives, "kitchen"); }
+  ActionExecutor executor() { return executor(perceived()); }
 
   sim::SimWorld world;
   sim::ProcessModel process;
@@ -83,11 +85,11 @@ TEST_F(KitchenPrimitives, StirringTheCupWithTheStirrerFromTheDrawerStirsIt) {
 // Depth seen from a few views is uncertain, as in a trial's mug (7.1 +- 2.1
 // cm of a true 8.5): a stroke to the floor as measured stops above the true one.
 TEST_F(KitchenPrimitives, AStirReachesTheFloorThatAnUncertainDepthUnderestimates) {
-  Belief belief = test::perceivedBelief(world, kKitchenLabels, 5);
+  Belief belief = perceived();
   const std::string stirrer = perceivedNear(belief, "stirrer", 0.79, -0.5);
   const std::string cup = perceivedNear(belief, "cup", 1.0, -0.7);
   belief.object(cup)->cavity.inner_depth = core::Quantity{0.07, 0.021};  // the cup's is 0.09
-  ActionExecutor run(manipulator, belief, primitives, "kitchen");
+  ActionExecutor run = executor(belief);
   expectSucceeded(run.execute("stir", {stirrer, cup, "d1", "countertop"}));
   EXPECT_TRUE(process.state("cup_a").stirred);
 }
@@ -128,7 +130,7 @@ TEST(Primitives, BadBindingsAreNamedByPath) {
 }
 
 TEST_F(KitchenPrimitives, UnknownActionsAndObjectsArePreconditionFailures) {
-  ActionExecutor run(manipulator, Belief{{}, test::regionsOf(world)}, primitives, "kitchen");
+  ActionExecutor run = executor(Belief{{}, test::regionsOf(world)});
   const Outcome unbound = run.execute("juggle", {"cup_1"});
   EXPECT_EQ(unbound.failure, Failure::PreconditionNotMet);
   EXPECT_NE(unbound.detail.find("no primitive executes action 'juggle'"), std::string::npos);
