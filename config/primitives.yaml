@@ -10,6 +10,7 @@ motion:
   hover: 0.05             # a free end waits this far above a rim before it goes in
   insert_depth: 0.03      # an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
   fasten_turn: 1.5        # radians the wrist turns a tool on a screw head
+  step_attempts: 3        # runs of a step whose motion failed (IK, planning, collision) before it put anything down
 
 domains:
   kitchen:

@@ -275,6 +275,7 @@ class Coordinator {
       throw NodeError("motion_executor: the plan did not finish within " + std::to_string(settings_.execution_timeout) + " s");
     }
     const auto result = client.getResult();
+    record_["recoveries"] = result->recoveries;
     record_["goals_in_simulator"] = goalsInSimulator();
     if (result->success) finish("SUCCESS", "");
     else

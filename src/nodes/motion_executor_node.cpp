@@ -177,7 +177,12 @@ class MotionExecutor {
         feedback.action = planned.action;
         ROS_INFO("motion_executor: step %d/%zu: (%s %s)", step + 1, goal.plan.steps.size(), planned.action.c_str(),
                  core::joined(planned.args, " ").c_str());
+        const size_t recovered = executor.recoveries().size();
         const motion::Outcome outcome = executor.execute(planned.action, planned.args);
+        for (size_t i = recovered; i < executor.recoveries().size(); ++i) {
+          result.recoveries.push_back("step " + std::to_string(step + 1) + " (" + planned.action + "): " + executor.recoveries()[i]);
+          ROS_WARN("motion_executor: %s", result.recoveries.back().c_str());
+        }
         if (!outcome) return fail(result, step, std::string(motion::toString(outcome.failure)) + ": " + outcome.detail);
       }
       result.success = true;

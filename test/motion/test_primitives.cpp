@@ -113,9 +113,31 @@ TEST_F(KitchenPrimitives, AServedBowlWithItsSpoonMeetsTheGoalAtItsPlace) {
   EXPECT_NEAR(world.data()->xpos[3 * body + 1], site[1], 0.05);
 }
 
+// A place no stand reaches (the region's floor believed 3 m up): the serve's
+// motion fails before the bowl is let go, and is recovered from and run
+// again until step_attempts runs have failed.
+TEST_F(KitchenPrimitives, AMotionFailureBeforeAnythingIsLetGoIsTriedAgainUpToStepAttempts) {
+  Belief belief = perceived();
+  const std::string bowl = perceivedNear(belief, "bowl", 1.0, -0.2);
+  for (auto& [id, region] : belief.regions)
+    if (id == "place_1") region.floor.z() = 3.0;
+  std::vector<std::string> recoveries;
+  manipulator.onPhase([&](const std::string& phase) {
+    if (phase.rfind("recover", 0) == 0) recoveries.push_back(phase);
+  });
+  ActionExecutor run = executor(belief);
+  const Outcome served = run.execute("serve", {bowl, "person_1", "countertop", "place_1"});
+  EXPECT_EQ(served.failure, Failure::IkFailure) << served.detail;
+  ASSERT_EQ(recoveries.size(), 2u);
+  EXPECT_NE(recoveries[0].find("attempt 2 of 3 after IK failure: no standing pose reaches the place for"), std::string::npos)
+      << recoveries[0];
+  EXPECT_NE(recoveries[1].find("attempt 3 of 3"), std::string::npos) << recoveries[1];
+  EXPECT_EQ(world.held(), "bowl_small") << "a failed place lets go of nothing";
+}
+
 TEST(Primitives, BadBindingsAreNamedByPath) {
   const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_ready_tilt": 1.6, "pour_clearance": 0.03, "stir_strokes": 2,
-      "stir_above_floor": 0.004, "hover": 0.05, "insert_depth": 0.03, "fasten_turn": 1.5},
+      "stir_above_floor": 0.004, "hover": 0.05, "insert_depth": 0.03, "fasten_turn": 1.5, "step_attempts": 0},
       "domains": {"kitchen": {"pour": {"primitive": "pour", "object": 0},
                               "serve": {"primitive": "teleport", "object": 0}}}})");
   try {
@@ -126,6 +148,7 @@ TEST(Primitives, BadBindingsAreNamedByPath) {
     EXPECT_NE(message.find("domains.kitchen.pour: primitive pour needs a target position"), std::string::npos) << message;
     EXPECT_NE(message.find("domains.kitchen.serve.primitive: unknown primitive 'teleport'"), std::string::npos) << message;
     EXPECT_NE(message.find("motion.pour_ready_tilt"), std::string::npos) << "beyond pour_tilt: " << message;
+    EXPECT_NE(message.find("motion.step_attempts"), std::string::npos) << "a step runs at least once: " << message;
   }
 }
 

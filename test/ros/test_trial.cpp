@@ -78,6 +78,7 @@ TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
     EXPECT_EQ(region["open"].get<bool>(), !was_closed && region["inspected"].get<bool>()) << region.dump();
   }
   EXPECT_TRUE(trial.record.contains("goals_in_simulator"));
+  EXPECT_TRUE(trial.record["recoveries"].is_array()) << "the steps run again, and why";
   for (const char* stage : {"PROPOSE_SPEC", "OBSERVE", "VERIFY_AND_GROUND", "PLAN", "EXECUTE"}) {
     EXPECT_TRUE(trial.states.count(stage)) << "no transition " << stage;
     EXPECT_TRUE(trial.record["stage_seconds"].contains(stage)) << stage;

@@ -217,6 +217,17 @@ Outcome Manipulator::tuckArm() {
   return moveArmTo(tuck);
 }
 
+void Manipulator::recover(const std::string& why) {
+  phase("recover (" + why + ")");
+  stands_.clear();
+  // Where even these fail, the next try says why.
+  if (!tuckArm()) return;
+  // From where the robot stood, the same motions would be sought again.
+  sync();
+  const Eigen::VectorXd tuck = drivingPosture(kinematics_->arm());
+  backOff([&](const BasePose& behind) { return tuckFits(behind, tuck); });
+}
+
 bool Manipulator::raiseHand() {
   sync();
   Eigen::Isometry3d raised = kinematics_->handPose(kinematics_->arm());
@@ -262,7 +273,8 @@ void Manipulator::chooseCarryPosture() {
     carried.linear() = Eigen::AngleAxisd(kStickTurns[turn], Eigen::Vector3d::UnitZ()) * lifted;
     for (const Eigen::Vector3d& hand : hands) {
       carried.translation() = hand;
-      if ((carry_posture_ = freeIk(carried, arm))) break;
+      if ((carry_posture_ = freeIk(carried, arm)) && armGoesFromTo(arm, *carry_posture_)) break;
+      carry_posture_.reset();
       if (touching_the_world) continue;
       const auto q = kinematics_->solveIk(carried, arm, settings_.ik, rng_);
       if (q && !collisions_->armTouchesItself(*q)) touching_the_world = q;
@@ -270,6 +282,12 @@ void Manipulator::chooseCarryPosture() {
   }
   if (!carry_posture_) carry_posture_ = touching_the_world;
   kinematics_->setArm(arm);
+}
+
+// A free configuration may lie in a pocket of free space the arm cannot
+// reach, a joint at its limit with the held object tucked in behind it.
+bool Manipulator::armGoesFromTo(const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+  return planner_->denselyFree({from, to}) || planner_->planArm(from, to).status == PlanStatus::Solved;
 }
 
 Outcome Manipulator::driveBase(const BasePose& goal) {
@@ -571,6 +589,7 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     phase("lift");
     const Outcome up = moveHandStraight(lifted);
     if (up) {
+      lifted_ = true;
       chooseCarryPosture();
       return up;
     }
@@ -636,6 +655,8 @@ Outcome Manipulator::release(double distance) {
   phase("release");
   sync();
   released_at_ = (kinematics_->handPose(kinematics_->arm()) * hand_in_object_.inverse()).translation();
+  if (lifted_) ++put_downs_;
+  lifted_ = false;
   controller_.open(grasps_.open_width);
   collisions_->detach();
   held_.clear();

@@ -391,7 +391,7 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
   root.rejectUnknownKeys({"motion", "domains"});
   PrimitiveSettings s;
   core::readSection(root, "motion", {"pour_tilt", "pour_ready_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover",
-                                     "insert_depth", "fasten_turn"},
+                                     "insert_depth", "fasten_turn", "step_attempts"},
                     [&](const FieldReader& r) {
                       s.pour_tilt = numberInRange(r, "pour_tilt", 0.5, 3.0);
                       s.pour_ready_tilt = numberInRange(r, "pour_ready_tilt", 0, s.pour_tilt);
@@ -401,6 +401,7 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
                       s.hover = numberInRange(r, "hover", 0.01, 0.3);
                       s.insert_depth = numberInRange(r, "insert_depth", 0.005, 0.2);
                       s.fasten_turn = numberInRange(r, "fasten_turn", 0, 6.3);
+                      s.step_attempts = static_cast<int>(numberInRange(r, "step_attempts", 1, 10));
                     });
   const core::Json* domains = document.contains("domains") ? &document["domains"] : nullptr;
   if (!domains || !domains->is_object() || domains->empty()) diagnostics.add("domains", "must map each domain to its actions' bindings");
@@ -456,7 +457,22 @@ Outcome ActionExecutor::execute(const std::string& action, const std::vector<std
   resolved.region = resolve(binding.region, region, "region", " is not known");
   if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
   PrimitiveContext context{manipulator_, belief_, settings_};
-  return found->second.second->run(resolved, context);
+  const Primitive& primitive = *found->second.second;
+  // Once the hand put down the step's object, part of the step is done
+  // where it is: running it again would undo that.
+  const int put_downs = manipulator_.putDowns();
+  const auto nothingLetGo = [&] {
+    const bool holds_it = resolved.object && !manipulator_.held().empty() && manipulator_.heldEvidence().id == resolved.object->id;
+    return holds_it || manipulator_.putDowns() == put_downs;
+  };
+  Outcome outcome = primitive.run(resolved, context);
+  for (int attempt = 2; attempt <= settings_.step_attempts && outcome.anotherPoseMayDo() && nothingLetGo(); ++attempt) {
+    recoveries_.push_back("attempt " + std::to_string(attempt) + " of " + std::to_string(settings_.step_attempts) + " after " +
+                          toString(outcome.failure) + ": " + outcome.detail);
+    manipulator_.recover(recoveries_.back());
+    outcome = primitive.run(resolved, context);
+  }
+  return outcome;
 }
 
 }  // namespace grab_tamp::motion

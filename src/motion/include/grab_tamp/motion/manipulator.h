@@ -127,6 +127,14 @@ class Manipulator {
   // Where the last object let go was, by the arm's own kinematics at the
   // release: its centre, as it was perceived in the hand.
   const Eigen::Vector3d& releasedAt() const { return released_at_; }
+  // How many times the hand has let go of something it had lifted: not
+  // of an object a failed lift left where it stood.
+  int putDowns() const { return put_downs_; }
+  // Back to where a failed motion can be tried afresh: out of any contact,
+  // the arm in its driving posture, the base backed off, the stands that
+  // served before forgotten (one of them just failed). Announced as phase
+  // "recover (why)".
+  void recover(const std::string& why);
   // Called with the name of each phase as it starts (approach, grasp, lift, ...).
   void onPhase(std::function<void(const std::string&)> callback) { phase_ = std::move(callback); }
 
@@ -158,7 +166,11 @@ class Manipulator {
   bool backOff(const std::function<bool(const BasePose&)>& fits);
   // Moves the hand, turned as it is, up to the carrying height; whether it went.
   bool raiseHand();
+  // The carrying posture: the hand above the base, or straight up from
+  // where it is, free where the robot stands and reachable from `arm`.
   void chooseCarryPosture();
+  // Whether the arm can move from `from` to `to` where the robot stands.
+  bool armGoesFromTo(const Eigen::VectorXd& from, const Eigen::VectorXd& to);
   bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
   std::optional<BasePose> rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
@@ -185,6 +197,8 @@ class Manipulator {
   std::vector<Eigen::VectorXd> last_straight_;  // the arm's steps of the last straight hand motion
   Eigen::Vector3d way_in_ = Eigen::Vector3d::UnitX();  // the grasp's way in, in the hand's frame: a release backs out along it
   Eigen::Vector3d released_at_ = Eigen::Vector3d::Zero();
+  bool lifted_ = false;  // the held object was lifted where it was grasped
+  int put_downs_ = 0;
   std::function<void(const std::string&)> phase_;
   std::optional<Eigen::VectorXd> carry_posture_;  // how the arm holds what it carries while the base drives
   std::deque<BasePose> stands_;  // the latest stands found, newest first

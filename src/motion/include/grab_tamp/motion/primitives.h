@@ -52,6 +52,7 @@ struct PrimitiveSettings {
   double hover = 0.05;            // a free end waits this far above a rim before it goes in
   double insert_depth = 0.03;     // an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
   double fasten_turn = 1.5;       // radians the wrist turns a tool's tip on the screw head
+  int step_attempts = 3;          // runs of a step whose motion failed (IK, planning, collision) before it put anything down; see execute()
   std::map<std::string, std::map<std::string, ActionBinding>> domains;  // domain -> action -> binding
 
   static PrimitiveSettings fromDocument(const core::Json& document, const std::string& source);
@@ -88,15 +89,20 @@ class ActionExecutor {
   ActionExecutor(Manipulator& manipulator, Belief belief, const PrimitiveSettings& settings, const std::string& domain);
 
   // A precondition failure names an unbound action, a missing argument or
-  // an object or region the belief does not know.
+  // an object or region the belief does not know. A motion failure that
+  // another pose may avoid, met before the step put anything down, is
+  // recovered from and the step run again, up to step_attempts runs in all.
   Outcome execute(const std::string& action, const std::vector<std::string>& args);
   const Belief& belief() const { return belief_; }
+  // Why each step was run again, in order: "attempt 2 of 3 after IK failure: ...".
+  const std::vector<std::string>& recoveries() const { return recoveries_; }
 
  private:
   Manipulator& manipulator_;
   Belief belief_;
   const PrimitiveSettings& settings_;
   std::map<std::string, std::pair<ActionBinding, std::unique_ptr<Primitive>>> actions_;
+  std::vector<std::string> recoveries_;
 };
 
 }  // namespace grab_tamp::motion
