@@ -60,12 +60,10 @@ TEST(Trial, AKitchenWithOneCupIsAGroundingFailureNamingTheRole) {
   EXPECT_TRUE(trial.states.count("INSPECT_NEXT_REGION"));
 }
 
-TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
-  // It executes steps for many sim minutes (four of 14 in k01 today): the wait, in sim time, is long.
+TEST(Trial, AFeasibleKitchenEndsInSuccessWithEveryGoalTrueInTheSimulator) {
+  // Its 14 steps take about 13 sim minutes: the wait, in sim time, is long.
   const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_feasible", {}, 3000.0);
-  // Grounding and planning succeed; execution runs (and may fail at a step, with its reason).
-  EXPECT_TRUE(trial.result.outcome == "SUCCESS" || trial.result.outcome == "EXECUTION_FAILURE")
-      << trial.result.outcome << ": " << trial.result.reason;
+  EXPECT_EQ(trial.result.outcome, "SUCCESS") << trial.result.reason;
   EXPECT_EQ(trial.record["plan"].size(), 14u) << trial.record["plan"].dump();
   EXPECT_GE(trial.record["phi_star"].size(), 9u);
   const auto inspected = trial.record["regions_inspected"].get<std::vector<std::string>>();
@@ -77,14 +75,13 @@ TEST(Trial, AFeasibleKitchenIsGroundedPlannedAndExecuted) {
     const bool was_closed = std::find(closed.begin(), closed.end(), region["id"]) != closed.end();
     EXPECT_EQ(region["open"].get<bool>(), !was_closed && region["inspected"].get<bool>()) << region.dump();
   }
-  EXPECT_TRUE(trial.record.contains("goals_in_simulator"));
+  // E2E: coffee and soup served for two, as the simulator's evaluator finds them.
+  ASSERT_EQ(trial.record["goals_in_simulator"].size(), 4u) << trial.record["goals_in_simulator"].dump();
+  for (const auto& goal : trial.record["goals_in_simulator"]) EXPECT_TRUE(goal["holds"].get<bool>()) << goal["goal"];
   EXPECT_TRUE(trial.record["recoveries"].is_array()) << "the steps run again, and why";
   for (const char* stage : {"PROPOSE_SPEC", "OBSERVE", "VERIFY_AND_GROUND", "PLAN", "EXECUTE"}) {
     EXPECT_TRUE(trial.states.count(stage)) << "no transition " << stage;
     EXPECT_TRUE(trial.record["stage_seconds"].contains(stage)) << stage;
-  }
-  if (trial.result.outcome == "EXECUTION_FAILURE") {
-    EXPECT_NE(trial.result.reason.find("step "), std::string::npos) << "the failure names no step: " << trial.result.reason;
   }
 }
 
