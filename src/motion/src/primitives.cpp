@@ -456,21 +456,24 @@ Outcome ActionExecutor::execute(const std::string& action, const std::vector<std
   resolved.target = resolve(binding.target, object, "object", " is not in the belief");
   resolved.region = resolve(binding.region, region, "region", " is not known");
   if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
+  return runRecovering(*found->second.second, resolved);
+}
+
+// Once the hand put down the step's object, part of the step is done where
+// it is: running it again would undo that.
+Outcome ActionExecutor::runRecovering(const Primitive& primitive, const PrimitiveArgs& args) {
   PrimitiveContext context{manipulator_, belief_, settings_};
-  const Primitive& primitive = *found->second.second;
-  // Once the hand put down the step's object, part of the step is done
-  // where it is: running it again would undo that.
   const int put_downs = manipulator_.putDowns();
-  const auto nothingLetGo = [&] {
-    const bool holds_it = resolved.object && !manipulator_.held().empty() && manipulator_.heldEvidence().id == resolved.object->id;
+  const auto nothingPutDown = [&] {
+    const bool holds_it = args.object && !manipulator_.held().empty() && manipulator_.heldEvidence().id == args.object->id;
     return holds_it || manipulator_.putDowns() == put_downs;
   };
-  Outcome outcome = primitive.run(resolved, context);
-  for (int attempt = 2; attempt <= settings_.step_attempts && outcome.anotherPoseMayDo() && nothingLetGo(); ++attempt) {
+  Outcome outcome = primitive.run(args, context);
+  for (int attempt = 2; attempt <= settings_.step_attempts && outcome.anotherPoseMayDo() && nothingPutDown(); ++attempt) {
     recoveries_.push_back("attempt " + std::to_string(attempt) + " of " + std::to_string(settings_.step_attempts) + " after " +
                           toString(outcome.failure) + ": " + outcome.detail);
     manipulator_.recover(recoveries_.back());
-    outcome = primitive.run(resolved, context);
+    outcome = primitive.run(args, context);
   }
   return outcome;
 }

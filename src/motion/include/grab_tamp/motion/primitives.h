@@ -98,6 +98,8 @@ class ActionExecutor {
   const std::vector<std::string>& recoveries() const { return recoveries_; }
 
  private:
+  Outcome runRecovering(const Primitive& primitive, const PrimitiveArgs& args);
+
   Manipulator& manipulator_;
   Belief belief_;
   const PrimitiveSettings& settings_;
