@@ -90,8 +90,8 @@ std::vector<Eigen::Isometry3d> endDownPoses(const Manipulator& manipulator, cons
 using FromEndDown = std::function<Outcome(const std::vector<Eigen::Isometry3d>& chosen)>;
 
 // Carries the held object's free end to the first point from the first
-// heading that reaches every point, the robot's way first, upright first and
-// then at each of `leans`; then does `then` from there. Where `then` fails
+// heading that reaches every point, the robot's way first, at each of
+// `leans` in turn (radians from vertical); then does `then` from there. Where `then` fails
 // before anything moved the held object further, the next heading is tried.
 Outcome carryEndDown(Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points, const std::vector<double>& leans,
                      const FromEndDown& then) {
