@@ -11,6 +11,7 @@
   <arg name="detector" default="sim" doc="sim or yolo_world"/>
   <arg name="verification_level" default="binary" doc="semantic, unary or binary"/>
   <arg name="inspection_order" default="fm" doc="fm (the FM's pi_R) or fixed (the domain's region order)"/>
+  <arg name="until" default="execute" doc="execute (the whole trial) or plan (stop once the plan is made: outcome PLANNED)"/>
   <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
   <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="record" default="true" doc="record a rosbag of the trial"/>
@@ -41,7 +42,7 @@
     <arg name="verification_level" value="$(arg verification_level)"/>
   </include>
   <include file="$(find grab_tamp)/launch/planner.launch"/>
-  <include file="$(find grab_tamp)/launch/motion.launch">
+  <include if="$(eval arg('until') == 'execute')" file="$(find grab_tamp)/launch/motion.launch">
     <arg name="domain" value="$(arg domain)"/>
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -52,6 +53,7 @@
     <param name="goal_text" value="$(arg goal_text)"/>
     <param name="verification_level" value="$(arg verification_level)"/>
     <param name="inspection_order" value="$(arg inspection_order)"/>
+    <param name="until" value="$(arg until)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="call_timeout" value="$(arg call_timeout)"/>
     <param if="$(arg record)" name="await_subscribers" value="1"/>  <!-- the recorder -->

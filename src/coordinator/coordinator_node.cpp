@@ -7,7 +7,8 @@
 // Terminal outcomes: SUCCESS, GROUNDING_FAILURE (no complete grounding once
 // every region is inspected, with the reason), PLANNING_FAILURE (a grounding
 // but no plan), EXECUTION_FAILURE (the failing step and why), ERROR (which
-// node, why). Before PLAN, the regions opened only to look into, holding no
+// node, why), and PLANNED when ~until is plan: the trial stops with its plan
+// committed but not executed (PGC and NC need no execution). Before PLAN, the regions opened only to look into, holding no
 // object of phi*, are closed again. Every transition is published on ~state
 // with its evidence; every call has a timeout, so a dead or hung node ends
 // the trial as ERROR.
@@ -16,7 +17,7 @@
 // The trial record is written to ~output_dir/trial.json, published latched
 // on ~result, and the node exits.
 // Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
-// binary), ~inspection_order (fm | fixed), ~output_dir, ~call_timeout and
+// binary), ~inspection_order (fm | fixed), ~until (execute | plan), ~output_dir, ~call_timeout and
 // ~execution_timeout (wall seconds), ~await_subscribers (how many listeners
 // of ~state, a recorder, to wait for before starting).
 #include <actionlib/client/simple_action_client.h>
@@ -74,7 +75,7 @@ std::string atomText(const std::string& name, const std::vector<std::string>& ar
 }
 
 struct Settings {
-  std::string domain = "kitchen", goal_text, level = "binary", inspection_order = "fm", output_dir;
+  std::string domain = "kitchen", goal_text, level = "binary", inspection_order = "fm", until = "execute", output_dir;
   double call_timeout = 60.0, execution_timeout = 1800.0;
   int await_subscribers = 0;  // on ~state before the trial starts: a recorder that must see it all
 };
@@ -231,6 +232,10 @@ class Coordinator {
     }
     plan_ = response.plan;
     plan_pub_.publish(plan_);
+    if (settings_.until == "plan") {
+      finish("PLANNED", "");
+      return State::Done;
+    }
     return State::Execute;
   }
 
@@ -418,6 +423,7 @@ int main(int argc, char** argv) {
   settings.goal_text = private_nh.param("goal_text", settings.goal_text);
   settings.level = private_nh.param("verification_level", settings.level);
   settings.inspection_order = private_nh.param("inspection_order", settings.inspection_order);
+  settings.until = private_nh.param("until", settings.until);
   settings.output_dir = private_nh.param("output_dir", settings.output_dir);
   settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);
   settings.execution_timeout = private_nh.param("execution_timeout", settings.execution_timeout);
@@ -428,6 +434,10 @@ int main(int argc, char** argv) {
   }
   if (settings.inspection_order != "fm" && settings.inspection_order != "fixed") {
     ROS_FATAL("coordinator: ~inspection_order: '%s' is not fm or fixed", settings.inspection_order.c_str());
+    return 2;
+  }
+  if (settings.until != "execute" && settings.until != "plan") {
+    ROS_FATAL("coordinator: ~until: '%s' is not execute or plan", settings.until.c_str());
     return 2;
   }
   if (settings.call_timeout <= 0 || settings.execution_timeout <= 0) {
@@ -450,5 +460,6 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   ros::Duration(0.5).sleep();  // let the latched result go out
   ros::shutdown();
-  return outcome.rfind("SUCCESS", 0) == 0 ? 0 : 1;
+  const bool reached_its_end = outcome.rfind(settings.until == "plan" ? "PLANNED" : "SUCCESS", 0) == 0;
+  return reached_its_end ? 0 : 1;
 }

@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: absent
   reason: the second coffee needs a second cup; the scene has one
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [coffee_cup]
 jitter:
   position: 0.01
   yaw: 0.15

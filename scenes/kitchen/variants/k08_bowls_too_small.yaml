@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: incompatible
   reason: every bowl opening is below the 0.10 m the soup bowls need
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [soup_bowl, OPEN_CAVITY violated]
 jitter:
   position: 0.01
   yaw: 0.15

@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: conflict
   reason: a spoon could stir, but both spoons are needed as eating utensils and must be distinct from the stirrer
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [stirrer, eating_utensil]
 jitter:
   position: 0.01
   yaw: 0.15

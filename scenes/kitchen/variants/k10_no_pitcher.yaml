@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: absent
   reason: 'no pitcher: nothing provides water'
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [water_source]
 jitter:
   position: 0.01
   yaw: 0.15

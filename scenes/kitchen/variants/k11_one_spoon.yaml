@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: absent
   reason: each soup bowl needs its own spoon; there is one
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [eating_utensil]
 jitter:
   position: 0.01
   yaw: 0.15

@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: absent
   reason: 'no pot: nothing provides soup'
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [soup_source]
 jitter:
   position: 0.01
   yaw: 0.15

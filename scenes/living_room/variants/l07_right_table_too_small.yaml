@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: incompatible
   reason: the right side table (0.2 m square) cannot hold a cup and a plate together
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [personal_table, FITS_SET_ON]
 jitter:
   position: 0.01
   yaw: 0.1

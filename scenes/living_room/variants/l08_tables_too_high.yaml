@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: incompatible
   reason: no side table is a usable planar support near a seat
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [personal_table, PLANAR_SUPPORT violated]
 jitter:
   position: 0.01
   yaw: 0.1

@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: absent
   reason: the second refreshment setting has no plate
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [snack_plate]
 jitter:
   position: 0.01
   yaw: 0.1

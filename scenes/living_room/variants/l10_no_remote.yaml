@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: absent
   reason: there is no remote to place between the seats
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [remote]
 jitter:
   position: 0.01
   yaw: 0.1

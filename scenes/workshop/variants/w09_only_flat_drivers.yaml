@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: incompatible
   reason: no driver tip matches the Phillips screw head
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [FITS_TOOL_HEAD]
 jitter:
   position: 0.008
   yaw: 0.1

@@ -5,6 +5,9 @@ feasible: false
 infeasible:
   kind: incompatible
   reason: the only screw is too thin for the marked hole
+  expect:  # what the trial must end in, and what its reason must name
+    outcome: GROUNDING_FAILURE
+    names: [FITS_IN]
 jitter:
   position: 0.008
   yaw: 0.1

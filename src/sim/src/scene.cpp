@@ -242,12 +242,18 @@ Variant Variant::load(const std::string& path, const SceneDomain& domain) {
   variant.feasible = root.optionalBool("feasible", true);
   if (root.has("infeasible")) {
     FieldReader infeasible(document.at("infeasible"), "infeasible", diagnostics);
-    infeasible.rejectUnknownKeys({"kind", "reason"});
+    infeasible.rejectUnknownKeys({"kind", "reason", "expect"});
     variant.infeasible_kind = infeasible.requiredString("kind");
     variant.reason = infeasible.requiredString("reason");
     const std::vector<std::string> kinds{"absent", "incompatible", "conflict"};
     if (std::find(kinds.begin(), kinds.end(), variant.infeasible_kind) == kinds.end())
       diagnostics.add("infeasible.kind", "must be absent, incompatible or conflict");
+    core::readSection(infeasible, "expect", {"outcome", "names"}, [&](const FieldReader& expect) {
+      variant.expected_outcome = expect.requiredString("outcome");
+      variant.expected_names = expect.stringList("names", true);
+      if (variant.expected_outcome != "GROUNDING_FAILURE" && variant.expected_outcome != "PLANNING_FAILURE")
+        diagnostics.add("infeasible.expect.outcome", "must be GROUNDING_FAILURE or PLANNING_FAILURE");
+    });
   }
   if (variant.feasible == root.has("infeasible"))
     diagnostics.add("infeasible", variant.feasible ? "given for a feasible variant" : "is required when feasible is false");

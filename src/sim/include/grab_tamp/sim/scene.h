@@ -51,6 +51,10 @@ struct Variant {
   bool feasible = true;
   std::string infeasible_kind;  // absent | incompatible | conflict
   std::string reason;
+  // What an infeasible variant's trial must end in, and what its reason must name
+  // (role instances, predicates), so that it is refused for its stated cause.
+  std::string expected_outcome;
+  std::vector<std::string> expected_names;
   double jitter_position = 0.0, jitter_yaw = 0.0;
   std::vector<ObjectSpec> objects;
   core::Json goals;  // the evaluator's goal atoms, over places and people
