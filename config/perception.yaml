@@ -19,6 +19,7 @@ geometry:
   support_plane_tolerance: 0.006  # RANSAC inlier distance for a top surface
   surface_clearance: 0.003    # mask points this close above the surface around an object belong to the surface
   min_support_fraction: 0.25  # a support top holds at least this fraction of the object's points
+  max_above_top_fraction: 0.1  # points above such a plane, up to this fraction, are what stands on it, not the object
   support_cell: 0.01          # grid of the support-area and free-area estimate
   cluster_tolerance: 0.012    # Euclidean clustering: points closer than this are one object
   min_cluster_points: 20      #   and a cluster has at least this many points

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grab_tamp/perception/association.h"
 #include "grab_tamp/perception/observation.h"
 #include "perception/synthetic_shapes.h"
@@ -43,12 +45,49 @@ TEST_P(CupGeometry, MeasuresTheBoxTheOpeningAndTheInnerDepth) {
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutNoise, CupGeometry, ::testing::Values(0.0, 0.001));
 
-TEST(Geometry, AFloorNoCameraSawLeavesTheInnerDepthUncertain) {
+// Seen at a grazing angle: the inner wall down to 5 cm below the rim, no floor.
+TEST(Geometry, AFloorNoCameraSawBoundsTheInnerDepthByWhatWasSeenAndTheHeight) {
   ShapeSampler sampler(kSpacing, 0.0, 1);
   sampler.cup(0, 0, 0.04, 0.10, 0.09, 0.004, false);
-  const ObjectGeometry g = measured(sampler.cloud());
+  Cloud upper_inside;
+  for (const auto& p : sampler.cloud())
+    if (std::hypot(p.x, p.y) > 0.037 || p.z > 0.05) upper_inside.push_back(p);
+  const ObjectGeometry g = measured(upper_inside);
   ASSERT_TRUE(g.cavity.inner_depth);
-  EXPECT_GT(g.cavity.inner_depth->stddev, 0.01);
+  const core::Quantity depth = *g.cavity.inner_depth;
+  EXPECT_GT(depth.stddev, 0.01);
+  EXPECT_NEAR(depth.value - 2 * depth.stddev, 0.05, 0.004) << "at least what was seen";
+  EXPECT_NEAR(depth.value + 2 * depth.stddev, 0.10, 0.004) << "at most the vessel's height";
+}
+
+// A camera on one side sees the near half of the outer wall and the far half
+// of the inner one: a box half as deep as the cup, but the rim's whole circle.
+TEST(Geometry, ACupSeenFromOneSideIsAsWideAsItsRim) {
+  ShapeSampler sampler(kSpacing, 0.0, 2);
+  sampler.cup(0, 0, 0.04, 0.10, 0.09, 0.004, false);
+  Cloud one_side;
+  for (const auto& p : sampler.cloud()) {
+    const bool outer = std::hypot(p.x, p.y) > 0.0385, rim = p.z > 0.097;
+    if (rim ? p.x < 0.01 : (outer ? p.x < 0 : p.x > 0)) one_side.push_back(p);
+  }
+  const ObjectGeometry g = measured(one_side);
+  EXPECT_NEAR(g.extents.width->value, 0.08, 0.004);
+  EXPECT_NEAR(g.extents.length->value, 0.08, 0.004);
+  EXPECT_NEAR(g.grasp_width->value, 0.08, 0.004);
+}
+
+// The mask of a table with a cup on it takes a few of the cup's points.
+TEST(Geometry, WhatStandsOnATableLeavesItsTopAndHeight) {
+  ShapeSampler sampler(kSpacing, 0.001, 4);
+  sampler.table(1.0, 0.5, 0.6, 0.4, 0.45);
+  Cloud cloud = sampler.cloud();
+  const size_t bled = cloud.size() / 50;
+  for (size_t i = 0; i < bled; ++i) cloud.push_back(pcl::PointXYZ(1.0f + 0.04f * std::cos(i), 0.5f + 0.04f * std::sin(i), 0.46f + 0.1f * (i % 10) / 10));
+  const ObjectGeometry g = measured(cloud);
+  ASSERT_TRUE(g.support.height);
+  EXPECT_NEAR(g.support.height->value, 0.45, 0.004);
+  EXPECT_NEAR(g.extents.height->value, 0.45, 0.005);
+  EXPECT_FALSE(g.cavity.opening);
 }
 
 TEST(Geometry, ATableHasAPlanarSupportTopAndNoCavity) {

@@ -106,6 +106,9 @@ TEST(Variants, ThirtyTwoVariantsWithTheirGroundTruth) {
       const Variant variant = Variant::load(path, domain);
       (variant.feasible ? feasible : infeasible)++;
       EXPECT_EQ(variant.feasible, variant.reason.empty()) << path;
+      // What its trial must end in, for scripts/sweep_plan.py and test_variant_outcomes.
+      EXPECT_EQ(variant.feasible, variant.expected_outcome.empty()) << path;
+      EXPECT_EQ(variant.feasible, variant.expected_names.empty()) << path;
       EXPECT_FALSE(variant.goals.empty()) << path;
     }
     EXPECT_EQ(std::make_pair(feasible, infeasible), counts) << name;
@@ -179,6 +182,19 @@ TEST(Variants, BadFilesNameTheFileAndField) {
   EXPECT_NE(inputErrorOf([&] { SimWorld(kScenes, "kitchen", "k99_missing", 1); }).find("k99_missing.yaml: cannot open file"),
             std::string::npos);
   EXPECT_THROW(SimWorld(kScenes, "kitchen", "k01_counter_and_d1", 1).openRegion("D7"), SimError);
+}
+
+TEST(Variants, AnInfeasibleVariantsExpectationIsChecked) {
+  const SceneDomain domain = SceneDomain::load(kScenes, "kitchen");
+  const std::string path = ::testing::TempDir() + "bad_expectation.yaml";
+  std::ofstream(path) << "domain: kitchen\nfeasible: false\n"
+                         "infeasible: {kind: absent, reason: no cup, expect: {outcome: SUCCESS, because: x}}\n"
+                         "goals: [{served: person_1, holds: {category: [cup]}}]\n";
+  const std::string errors = inputErrorOf([&] { Variant::load(path, domain); });
+  EXPECT_NE(errors.find(path + ": infeasible.expect.outcome: must be GROUNDING_FAILURE or PLANNING_FAILURE"), std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find(path + ": infeasible.expect.names: "), std::string::npos) << errors;
+  EXPECT_NE(errors.find("because"), std::string::npos) << errors;
 }
 
 }  // namespace

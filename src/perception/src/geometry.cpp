@@ -23,7 +23,7 @@ constexpr double kHorizontalTolerance = 5.0 * kPi / 180.0;
 constexpr int kSupportIterations = 200;
 constexpr size_t kMinCavityPoints = 5;
 constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
-constexpr double kUnseenFloorStddev = 0.3;  // relative, of a depth whose floor no camera saw
+constexpr double kBoundsAtStddevs = 2.0;  // a quantity known only within bounds spans them at this many stddevs
 
 using core::Quantity;
 
@@ -104,6 +104,23 @@ void measureBox(const Cloud& cloud, std::optional<double> standing_on, const Geo
   g.grasp_width = g.extents.width;
 }
 
+// A round vessel seen from one side shows a box as deep as half its body,
+// but its rim's circle, fitted on the arc in view, spans the whole body.
+void widenToRim(double rim_diameter, const Uncertainty& u, ObjectGeometry& g) {
+  if (rim_diameter <= g.extents.width->value) return;
+  g.extents.width = u.extent(rim_diameter);
+  if (rim_diameter > g.extents.length->value) g.extents.length = g.extents.width;
+  g.grasp_width = g.extents.width;
+}
+
+// A floor no camera saw: the cavity is at least as deep as the drop seen
+// inside the rim and at most as deep as the object is high. The quantity
+// spans those bounds, so that only thresholds outside them are decided.
+Quantity boundedDepth(double seen_drop, double object_height, const Uncertainty& u) {
+  if (object_height <= seen_drop) return {seen_drop, std::sqrt(2.0) * u.edge};
+  return {0.5 * (seen_drop + object_height), 0.5 * (object_height - seen_drop) / kBoundsAtStddevs};
+}
+
 // An open cavity: a ring of points at the top (the rim) and, inside the
 // ring's middle radius, points clearly lower: the inner walls seen through
 // the opening and, if some camera looks in steeply enough, the floor. The
@@ -119,7 +136,8 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
   std::vector<double> radial;
   for (const auto& p : rim) radial.push_back(std::hypot(p.x - circle->x, p.y - circle->y));
   const double inner_radius = quantile(radial, s.opening_percentile);
-  const double middle = 0.5 * (inner_radius + quantile(radial, 1.0 - s.opening_percentile));
+  const double outer_radius = quantile(radial, 1.0 - s.opening_percentile);
+  const double middle = 0.5 * (inner_radius + outer_radius);
   if (inner_radius <= 0) return;
   size_t top_inside = 0;
   std::vector<double> below_inside;
@@ -136,9 +154,9 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
     return radius_of(p) < 0.5 * inner_radius && p.z < lowest + s.rim_band;
   });
   g.cavity.opening = Quantity{2 * inner_radius, std::sqrt(2.0) * u.edge};
-  // A floor no camera saw leaves only a lower bound on the depth.
-  const double depth_stddev = floor_points >= static_cast<long>(kMinCavityPoints) ? std::sqrt(2.0) * u.edge : kUnseenFloorStddev * depth;
-  g.cavity.inner_depth = Quantity{depth, depth_stddev};
+  widenToRim(2 * outer_radius, u, g);
+  const bool floor_seen = floor_points >= static_cast<long>(kMinCavityPoints);
+  g.cavity.inner_depth = floor_seen ? Quantity{depth, std::sqrt(2.0) * u.edge} : boundedDepth(depth, g.extents.height->value, u);
 }
 
 // The largest horizontal plane near the top of the object, if it holds a
@@ -165,6 +183,25 @@ void measureSupport(const Cloud::ConstPtr& cloud, const GeometrySettings& s, con
   g.support.width = u.extent(width);
   const Quantity area = *g.support.length * *g.support.width;
   g.support.area = Quantity{std::max(cv::contourArea(hull), 0.0) + s.support_cell * (length + width), area.stddev};
+}
+
+// What stands on a table bleeds a few points into the table's mask, above
+// its top, and they would raise its box over the top and hide the plane: a
+// horizontal plane that holds a good part of the cloud, with only a few
+// points above it, is the top, and the points above it are dropped.
+Cloud withoutWhatStandsOnTop(const Cloud& cloud, const GeometrySettings& s) {
+  const auto shared = std::make_shared<Cloud>(cloud);
+  const std::vector<int> inliers = horizontalPlane(shared, s.support_plane_tolerance, kSupportIterations);
+  if (inliers.size() < static_cast<size_t>(s.min_support_fraction * cloud.size()) || inliers.empty()) return cloud;
+  double height = 0;
+  for (int i : inliers) height += cloud[i].z;
+  height /= static_cast<double>(inliers.size());
+  Cloud below;
+  for (const auto& p : cloud)
+    if (p.z <= height + s.support_plane_tolerance) below.push_back(p);
+  const size_t above = cloud.size() - below.size();
+  if (above == 0 || above > s.max_above_top_fraction * cloud.size()) return cloud;
+  return below;
 }
 
 }  // namespace
@@ -298,15 +335,16 @@ Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearanc
 std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
                                               std::optional<double> standing_on, const GeometrySettings& settings) {
   if (cloud.size() < static_cast<size_t>(std::max(settings.min_points, 3))) return std::nullopt;
+  const Cloud object = withoutWhatStandsOnTop(cloud, settings);
   ObjectGeometry g;
-  g.points = cloud.size();
+  g.points = object.size();
   const double edge = std::sqrt(settings.depth_noise * settings.depth_noise + pixel_size * pixel_size / 12.0 +
                                 settings.voxel_leaf * settings.voxel_leaf / 12.0) /
                       std::sqrt(std::max(views, 1));
   const Uncertainty uncertainty{edge};
-  measureBox(cloud, standing_on, settings, uncertainty, g);
-  measureCavity(cloud, settings, uncertainty, g);
-  measureSupport(std::make_shared<Cloud>(cloud), settings, uncertainty, g);
+  measureBox(object, standing_on, settings, uncertainty, g);
+  measureCavity(object, settings, uncertainty, g);
+  measureSupport(std::make_shared<Cloud>(object), settings, uncertainty, g);
   return g;
 }
 

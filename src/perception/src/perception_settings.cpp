@@ -63,6 +63,7 @@ void readGeometry(const FieldReader& r, GeometrySettings& g) {
   g.support_plane_tolerance = numberInRange(r, "support_plane_tolerance", 1e-4, 0.1);
   g.surface_clearance = numberInRange(r, "surface_clearance", 0, 0.05);
   g.min_support_fraction = numberInRange(r, "min_support_fraction", 0, 1);
+  g.max_above_top_fraction = numberInRange(r, "max_above_top_fraction", 0, 1);
   g.support_cell = numberInRange(r, "support_cell", 1e-3, 0.5);
   g.cluster_tolerance = numberInRange(r, "cluster_tolerance", 1e-4, 1);
   g.min_cluster_points = integerInRange(r, "min_cluster_points", 1, 1000000);
@@ -113,7 +114,7 @@ PerceptionSettings PerceptionSettings::fromDocument(const core::Json& document, 
   s.min_mask_pixels = integerInRange(root, "min_mask_pixels", 1, 1000000);
   readSection(root, "geometry",
               {"voxel_leaf", "max_points", "outlier_neighbours", "outlier_stddev", "min_points", "max_range", "depth_noise", "extent_quantile", "rim_band",
-               "opening_percentile", "min_cavity_drop", "support_plane_tolerance", "surface_clearance", "min_support_fraction",
+               "opening_percentile", "min_cavity_drop", "support_plane_tolerance", "surface_clearance", "min_support_fraction", "max_above_top_fraction",
                "support_cell", "cluster_tolerance", "min_cluster_points"},
               [&](const FieldReader& r) { readGeometry(r, s.geometry); });
   readSection(root, "association", {"max_distance", "min_overlap", "compatible_labels"}, [&](const FieldReader& r) {

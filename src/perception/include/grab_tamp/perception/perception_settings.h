@@ -23,6 +23,7 @@ struct GeometrySettings {
   double support_plane_tolerance = 0.006;
   double surface_clearance = 0.003;
   double min_support_fraction = 0.25;
+  double max_above_top_fraction = 0.1;
   double support_cell = 0.01;
   double cluster_tolerance = 0.012;
   int min_cluster_points = 20;
