@@ -60,20 +60,23 @@ TEST(Geometry, AFloorNoCameraSawBoundsTheInnerDepthByWhatWasSeenAndTheHeight) {
   EXPECT_NEAR(depth.value + 2 * depth.stddev, 0.10, 0.004) << "at most the vessel's height";
 }
 
-// A camera on one side sees the near half of the outer wall and the far half
-// of the inner one: a box half as deep as the cup, but the rim's whole circle.
+// A camera low on one side (-x) sees the near half of the outer wall, the
+// near half of the rim and a strip of the inner wall over it: a box much
+// shallower than the cup and centred in front of it, but a circle of the rim.
 TEST(Geometry, ACupSeenFromOneSideIsAsWideAsItsRim) {
   ShapeSampler sampler(kSpacing, 0.0, 2);
   sampler.cup(0, 0, 0.04, 0.10, 0.09, 0.004, false);
   Cloud one_side;
   for (const auto& p : sampler.cloud()) {
     const bool outer = std::hypot(p.x, p.y) > 0.0385, rim = p.z > 0.097;
-    if (rim ? p.x < 0.01 : (outer ? p.x < 0 : p.x > 0)) one_side.push_back(p);
+    if (rim ? p.x < 0.005 : (outer ? p.x < 0 : p.x > 0 && p.x < 0.015)) one_side.push_back(p);
   }
   const ObjectGeometry g = measured(one_side);
   EXPECT_NEAR(g.extents.width->value, 0.08, 0.004);
   EXPECT_NEAR(g.extents.length->value, 0.08, 0.004);
   EXPECT_NEAR(g.grasp_width->value, 0.08, 0.004);
+  EXPECT_NEAR(g.position[0], 0.0, 0.003) << "the body's centre, not the visible half's";
+  EXPECT_NEAR(g.position[1], 0.0, 0.003);
 }
 
 // The mask of a table with a cup on it takes a few of the cup's points.
@@ -224,6 +227,23 @@ TEST(UpdateGraph, KeepsIdsAcrossStepsAssignsRegionsAndMarksTheInspectedOne) {
   EXPECT_TRUE(graph.findRegion("D1")->open);
   EXPECT_EQ(graph.findRegion("D1")->contains, std::vector<std::string>{"spoon_1"});
   EXPECT_EQ(graph.step(), 2);
+}
+
+TEST(UpdateGraph, AnObjectInNoRegionStandingOnAnothersTopIsOnIt) {
+  const auto s = settings().association;
+  core::ObservedGraph graph;
+  core::ObjectEvidence table = observation("coffee table", 2.0, 0.0, 0.225);
+  table.extents = {core::Quantity{1.0, 0.002}, core::Quantity{0.6, 0.002}, core::Quantity{0.45, 0.002}};
+  table.support.height = core::Quantity{0.45, 0.002};
+  table.support.length = core::Quantity{1.0, 0.002};
+  table.support.width = core::Quantity{0.6, 0.002};
+  const auto cup = observation("cup", 1.8, 0.15, 0.5), beside = observation("cup", 2.9, 0.0, 0.05);
+  updateGraph(graph, {table, cup, beside}, {}, "", s);
+  updateGraph(graph, {table, cup}, {}, "", s);  // seen again: the relation is kept once
+  ASSERT_EQ(graph.relations().size(), 1u);
+  EXPECT_EQ(graph.relations()[0].predicate, core::kStandsOnRelation);
+  EXPECT_EQ(graph.relations()[0].subject, "cup_1");
+  EXPECT_EQ(graph.relations()[0].object, "coffee_table_1");
 }
 
 TEST(PerceptionSettings, BadFilesNameTheFieldAndProblem) {

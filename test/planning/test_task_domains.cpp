@@ -2,6 +2,7 @@
 // makes from real groundings of the example graphs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/test_support.h"
@@ -158,6 +159,27 @@ TEST_F(Kitchen, BindingAndGroundingProblemsNameTheirField) {
       << grounding_errors;
   EXPECT_NE(grounding_errors.find("grounding.extra: object 'no_such_object' is not in the observed graph"), std::string::npos)
       << grounding_errors;
+}
+
+// A cup was seen on the coffee table, an object of phi*, in no region: it
+// is located there, and the plan picks it from there.
+TEST(LivingRoom, ACupSeenOnAnotherObjectIsLocatedOnIt) {
+  GroundedTask task{TaskDomain{"living_room", "living_room", 20}};
+  Json document = core::graphToJson(task.graph);
+  for (auto& object : document["objects"])
+    if (object["id"] == "cup_1") object["region"] = "";
+  for (auto& region : document["regions"]) {
+    auto& contains = region["contains"];
+    contains.erase(std::remove(contains.begin(), contains.end(), "cup_1"), contains.end());
+  }
+  document["relations"].push_back({{"predicate", core::kStandsOnRelation}, {"subject", "cup_1"}, {"object", "coffee_table"}});
+  task.graph = core::graphFromJson(document, "remote_on_the_coffee_table");
+  const SymbolicProblem problem = task.build(ground(task.spec, task.graph).grounding);
+  EXPECT_NE(problem.text.find("(on cup_1 coffee_table)"), std::string::npos) << problem.text;
+  EXPECT_EQ(problem.text.find("(on cup_1 sideboard)"), std::string::npos);
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  ASSERT_EQ(outcome.status, SearchStatus::Solved) << problem.text;
+  EXPECT_NE(formatPlan(outcome.plan).find("(pick cup_1 coffee_table)"), std::string::npos) << formatPlan(outcome.plan);
 }
 
 TEST(DomainBinding, LoadErrorsNameTheFileAndField) {

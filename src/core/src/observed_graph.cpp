@@ -68,7 +68,12 @@ void ObservedGraph::markInspected(const std::string& region_id) {
 
 void ObservedGraph::markClosed(const std::string& region_id) { regionFor(region_id).open = false; }
 
-void ObservedGraph::addRelation(ObservedRelation relation) { relations_.push_back(std::move(relation)); }
+void ObservedGraph::addRelation(ObservedRelation relation) {
+  const auto same = [&](const ObservedRelation& r) {
+    return r.predicate == relation.predicate && r.subject == relation.subject && r.object == relation.object;
+  };
+  if (std::none_of(relations_.begin(), relations_.end(), same)) relations_.push_back(std::move(relation));
+}
 
 void ObservedGraph::clear() { *this = ObservedGraph(); }
 

@@ -5,6 +5,8 @@
 #include <set>
 #include <tuple>
 
+#include "grab_tamp/perception/observation.h"
+
 namespace grab_tamp::perception {
 namespace {
 
@@ -28,15 +30,25 @@ std::string regionOf(const core::ObjectEvidence& object, const std::vector<core:
   return "";
 }
 
-Track trackOf(const core::ObjectEvidence& object) {
+// An object that no region holds but that stands on another's measured top
+// (a cup on a table that is itself an object) is observed (on cup table).
+void addStandingOn(core::ObservedGraph& graph) {
+  for (const auto& item : graph.objects()) {
+    if (!item.region.empty()) continue;
+    for (const auto& support : graph.objects())
+      if (&support != &item && standsOn(item, support)) graph.addRelation({core::kStandsOnRelation, item.id, support.id});
+  }
+}
+
+}  // namespace
+
+Track Track::of(const core::ObjectEvidence& object) {
   if (!object.extents.length || !object.extents.width)
     return Track::around(object.label, object.position[0], object.position[1], 0, 0);
   const double c = std::abs(std::cos(object.yaw)), s = std::abs(std::sin(object.yaw));
   const double l = 0.5 * object.extents.length->value, w = 0.5 * object.extents.width->value;
   return Track::around(object.label, object.position[0], object.position[1], c * l + s * w, s * l + c * w);
 }
-
-}  // namespace
 
 Track Track::around(const std::string& label, double x, double y, double half_x, double half_y) {
   return {label, x, y, x - half_x, x + half_x, y - half_y, y + half_y};
@@ -75,8 +87,8 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
                                      const std::vector<core::RegionVolume>& regions, const std::string& inspected_region,
                                      const AssociationSettings& settings) {
   std::vector<Track> known, observed;
-  for (const auto& object : graph.objects()) known.push_back(trackOf(object));
-  for (const auto& object : observations) observed.push_back(trackOf(object));
+  for (const auto& object : graph.objects()) known.push_back(Track::of(object));
+  for (const auto& object : observations) observed.push_back(Track::of(object));
   const std::vector<int> match = associate(known, observed, settings);
   std::set<std::string> taken;
   for (const auto& object : graph.objects()) taken.insert(object.id);
@@ -89,6 +101,7 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
   }
   if (!inspected_region.empty()) graph.markInspected(inspected_region);
   graph.update(observations);
+  addStandingOn(graph);
   return ids;
 }
 

@@ -105,12 +105,16 @@ void measureBox(const Cloud& cloud, std::optional<double> standing_on, const Geo
 }
 
 // A round vessel seen from one side shows a box as deep as half its body,
-// but its rim's circle, fitted on the arc in view, spans the whole body.
-void widenToRim(double rim_diameter, const Uncertainty& u, ObjectGeometry& g) {
+// centred in front of the body's centre; its rim's circle, fitted on the arc
+// in view, spans the whole body around its true centre.
+void widenToRim(const Circle& rim, double outer_radius, const Uncertainty& u, ObjectGeometry& g) {
+  const double rim_diameter = 2 * outer_radius;
   if (rim_diameter <= g.extents.width->value) return;
   g.extents.width = u.extent(rim_diameter);
   if (rim_diameter > g.extents.length->value) g.extents.length = g.extents.width;
   g.grasp_width = g.extents.width;
+  g.position[0] = rim.x;
+  g.position[1] = rim.y;
 }
 
 // A floor no camera saw: the cavity is at least as deep as the drop seen
@@ -154,7 +158,7 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
     return radius_of(p) < 0.5 * inner_radius && p.z < lowest + s.rim_band;
   });
   g.cavity.opening = Quantity{2 * inner_radius, std::sqrt(2.0) * u.edge};
-  widenToRim(2 * outer_radius, u, g);
+  widenToRim(*circle, outer_radius, u, g);
   const bool floor_seen = floor_points >= static_cast<long>(kMinCavityPoints);
   g.cavity.inner_depth = floor_seen ? Quantity{depth, std::sqrt(2.0) * u.edge} : boundedDepth(depth, g.extents.height->value, u);
 }

@@ -24,7 +24,20 @@ struct MergedObject {
   std::vector<double> surface_heights;  // of what it stands on, one per view that saw around it
   Detection best;  // the highest-scoring detection, for its recognised tip
   Track track() const;
+  void absorb(MergedObject&& other);
 };
+
+void MergedObject::absorb(MergedObject&& other) {
+  *cloud += *other.cloud;
+  views.insert(views.end(), other.views.begin(), other.views.end());
+  pixel_size = std::max(pixel_size, other.pixel_size);
+  surface_heights.insert(surface_heights.end(), other.surface_heights.begin(), other.surface_heights.end());
+  if (other.score > score) {
+    label = other.label;
+    score = other.score;
+    best = std::move(other.best);
+  }
+}
 
 Track MergedObject::track() const {
   pcl::PointXYZ low, high;
@@ -49,15 +62,6 @@ core::ObjectEvidence evidenceOf(const MergedObject& merged, const ObjectGeometry
   return evidence;
 }
 
-bool standsOn(const core::ObjectEvidence& item, const core::ObjectEvidence& support) {
-  if (!item.extents.height || !item.extents.length || !support.support.height) return false;
-  const double bottom = item.position[2] - 0.5 * item.extents.height->value;
-  if (std::abs(bottom - support.support.height->value) > kStandingTolerance) return false;
-  const double dx = item.position[0] - support.position[0], dy = item.position[1] - support.position[1];
-  const double c = std::cos(support.yaw), s = std::sin(support.yaw);
-  return std::abs(c * dx + s * dy) <= 0.5 * support.support.length->value &&
-         std::abs(-s * dx + c * dy) <= 0.5 * support.support.width->value;
-}
 
 std::optional<double> median(std::vector<double> values) {
   if (values.empty()) return std::nullopt;
@@ -78,6 +82,44 @@ std::optional<double> surfaceBelow(const SensorFrame& frame, const Detection& de
   if (lowest < *surface - g.surface_clearance) lowest = lowestObjectPoint(cloud, g).value_or(lowest);
   if (lowest < *surface - g.surface_clearance || lowest > *surface + kMaxHiddenFoot) return std::nullopt;
   return surface;
+}
+
+std::optional<core::ObjectEvidence> measured(const MergedObject& object, const GeometrySettings& g) {
+  const Cloud::Ptr cloud = filteredCloud(*object.cloud, g);
+  const auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
+                                        median(object.surface_heights), g);
+  if (!geometry) return std::nullopt;
+  return evidenceOf(object, *geometry);
+}
+
+// A view whose partial cloud lay beside the others' did not associate with
+// them, and left its object twice. Measured, the two stand at one centre (a
+// vessel's at its rim's) and share one footprint: compatible labels closer
+// than the association's distance whose boxes overlap by its share are one
+// object, measured again from all their views. (Two utensils side by side
+// are close too, but their boxes do not overlap.)
+bool sameObject(const core::ObjectEvidence& a, const core::ObjectEvidence& b, const AssociationSettings& association) {
+  if (!association.compatible(a.label, b.label)) return false;
+  const double distance = std::hypot(a.position[0] - b.position[0], a.position[1] - b.position[1]);
+  return distance <= association.max_distance && Track::of(a).overlap(Track::of(b)) >= association.min_overlap;
+}
+
+// Each merged object measured, duplicates merged first.
+std::vector<core::ObjectEvidence> measuredWithoutDuplicates(std::vector<MergedObject>& merged, const PerceptionSettings& settings) {
+  std::vector<std::optional<core::ObjectEvidence>> evidence;
+  for (const auto& object : merged) evidence.push_back(measured(object, settings.geometry));
+  for (size_t i = 0; i < merged.size(); ++i) {
+    for (size_t j = i + 1; evidence[i] && j < merged.size(); ++j) {
+      if (!evidence[j] || !sameObject(*evidence[i], *evidence[j], settings.association)) continue;
+      merged[i].absorb(std::move(merged[j]));
+      evidence[j].reset();
+      evidence[i] = measured(merged[i], settings.geometry);
+    }
+  }
+  std::vector<core::ObjectEvidence> objects;
+  for (auto& object : evidence)
+    if (object) objects.push_back(std::move(*object));
+  return objects;
 }
 
 }  // namespace
@@ -116,27 +158,22 @@ std::vector<core::ObjectEvidence> ObservationPipeline::observe(const std::vector
         merged.push_back(std::move(seen[i]));
         continue;
       }
-      MergedObject& into = merged[match[i]];
-      *into.cloud += *seen[i].cloud;
-      into.views.push_back(frame.view);
-      into.pixel_size = std::max(into.pixel_size, seen[i].pixel_size);
-      into.surface_heights.insert(into.surface_heights.end(), seen[i].surface_heights.begin(), seen[i].surface_heights.end());
-      if (seen[i].score > into.score) {
-        into.label = seen[i].label;
-        into.score = seen[i].score;
-        into.best = std::move(seen[i].best);
-      }
+      merged[match[i]].absorb(std::move(seen[i]));
     }
   }
-  std::vector<core::ObjectEvidence> objects;
-  for (const auto& object : merged) {
-    const Cloud::Ptr cloud = filteredCloud(*object.cloud, g);
-    if (auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
-                                        median(object.surface_heights), g))
-      objects.push_back(evidenceOf(object, *geometry));
-  }
+  std::vector<core::ObjectEvidence> objects = measuredWithoutDuplicates(merged, settings_);
   computeFreeAreas(objects);
   return objects;
+}
+
+bool standsOn(const core::ObjectEvidence& item, const core::ObjectEvidence& support) {
+  if (!item.extents.height || !item.extents.length || !support.support.height) return false;
+  const double bottom = item.position[2] - 0.5 * item.extents.height->value;
+  if (std::abs(bottom - support.support.height->value) > kStandingTolerance) return false;
+  const double dx = item.position[0] - support.position[0], dy = item.position[1] - support.position[1];
+  const double c = std::cos(support.yaw), s = std::sin(support.yaw);
+  return std::abs(c * dx + s * dy) <= 0.5 * support.support.length->value &&
+         std::abs(-s * dx + c * dy) <= 0.5 * support.support.width->value;
 }
 
 void computeFreeAreas(std::vector<core::ObjectEvidence>& objects) {

@@ -194,6 +194,21 @@ std::map<std::string, std::string> addGroundedObjects(const core::ObservedGraph&
   return object_of;
 }
 
+// An object that no region holds but that was seen on another object of
+// phi* (a cup on a table that is itself an object) is located on it, as it
+// would be in a region.
+void addPlacementsOnObjects(const core::ObservedGraph& graph, const DomainBinding& binding, ProblemWriter& writer) {
+  for (const auto& relation : graph.relations()) {
+    const core::ObjectEvidence* item = graph.findObject(relation.subject);
+    if (relation.predicate != core::kStandsOnRelation || !item || !item->region.empty()) continue;
+    const std::string subject = lowerCase(relation.subject), object = lowerCase(relation.object);
+    const std::string subject_type = writer.typeOf(subject), object_type = writer.typeOf(object);
+    if (!subject_type.empty() && !object_type.empty() &&
+        writer.accepts(binding.location_predicate, {subject_type, object_type}))
+      writer.fact(atom(binding.location_predicate, {subject, object}));
+  }
+}
+
 // The verified requirements and relations of phi* whose predicate (in lower
 // case) the domain declares for objects of these types become facts.
 void addFunctionalFacts(const core::TaskSpec& spec, const core::ExpandedTask& task, const std::map<std::string, std::string>& object_of,
@@ -272,6 +287,7 @@ SymbolicProblem buildSymbolicProblem(const Domain& domain, const DomainBinding& 
   addRegions(graph, binding, writer, diagnostics);
   const core::ExpandedTask task = core::expandRoles(spec);
   const auto object_of = addGroundedObjects(graph, binding, grounding, writer, diagnostics);
+  addPlacementsOnObjects(graph, binding, writer);
   addFunctionalFacts(spec, task, object_of, writer);
   addGoals(spec, task, object_of, writer, diagnostics);
   diagnostics.throwIfAny();

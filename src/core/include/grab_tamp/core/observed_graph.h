@@ -19,6 +19,9 @@ struct Region {
   bool open = false;       // its door or drawer stands open (an open surface always is)
 };
 
+// (on item support): the item, in no region, stands on another object's measured top.
+inline constexpr const char* kStandsOnRelation = "on";
+
 struct ObservedRelation {
   std::string predicate;
   std::string subject;
@@ -42,7 +45,7 @@ class ObservedGraph {
   void addRegion(Region region);
   void markInspected(const std::string& region_id);  // and open: inspecting opens it
   void markClosed(const std::string& region_id);
-  void addRelation(ObservedRelation relation);
+  void addRelation(ObservedRelation relation);  // a relation already there is kept once
   void clear();
   void setStep(int step) { step_ = step; }
 

@@ -18,6 +18,8 @@ struct Track {
   double min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // planar bounds
 
   static Track around(const std::string& label, double x, double y, double half_x, double half_y);
+  // The footprint of measured evidence: its box at its yaw (its centre alone without extents).
+  static Track of(const core::ObjectEvidence& object);
   // The share of the smaller footprint that the two footprints have in common.
   double overlap(const Track& other) const;
 };

@@ -26,6 +26,9 @@ class ObservationPipeline {
   std::unique_ptr<Detector> detector_;
 };
 
+// Whether `item`'s bottom rests on `support`'s measured top, within its extent.
+bool standsOn(const core::ObjectEvidence& item, const core::ObjectEvidence& support);
+
 // Sets each support's free area: its top's area less the footprints of the
 // objects standing on it.
 void computeFreeAreas(std::vector<core::ObjectEvidence>& objects);
