@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
         std::map<int, int> pixels;
         for (auto id = frame.instances.begin<int>(); id != frame.instances.end<int>(); ++id)
           if (*id >= 0) ++pixels[*id];
-        for (const auto& [id, count] : pixels) if (count >= settings.min_mask_pixels) seen[id] = true;
+        for (const auto& [id, count] : pixels)  // fixtures (ids past the objects) are not scored here
+          if (count >= settings.min_mask_pixels && id < static_cast<int>(seen.size())) seen[id] = true;
       }
       perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, options.seed));
       const auto start = std::chrono::steady_clock::now();

@@ -262,11 +262,10 @@ class SimBridge {
   void publishInstanceLabels() {
     InstanceLabels labels;
     labels.header.stamp = now();
-    for (const auto& object : world_->variant().objects) {
-      labels.categories.push_back(object.category);
-      labels.tip_types.push_back(object.tip);
-      const auto tip = object.size.find("tip_size");
-      labels.tip_sizes.push_back(tip == object.size.end() ? 0.0 : tip->second);
+    for (const auto& instance : world_->instanceLabels()) {
+      labels.categories.push_back(instance.category);
+      labels.tip_types.push_back(instance.tip_type);
+      labels.tip_sizes.push_back(instance.tip_size);
     }
     instance_labels_.publish(labels);
   }

@@ -19,10 +19,8 @@ inline perception::SensorFrame sensorFrame(const sim::SimWorld& world, const std
   frame.rgb = cv::Mat(k.height, k.width, CV_8UC3, const_cast<uint8_t*>(images.rgb.data())).clone();
   frame.depth = cv::Mat(k.height, k.width, CV_32FC1, const_cast<float*>(images.depth.data())).clone();
   frame.instances = cv::Mat(k.height, k.width, CV_32SC1, world.instanceImage(images).data()).clone();
-  for (const auto& object : world.variant().objects) {
-    const auto tip = object.size.find("tip_size");
-    frame.instance_info.push_back({object.category, object.tip, tip == object.size.end() ? 0.0 : tip->second});
-  }
+  for (const auto& instance : world.instanceLabels())
+    frame.instance_info.push_back({instance.category, instance.tip_type, instance.tip_size});
   return frame;
 }
 

@@ -246,6 +246,18 @@ TEST(UpdateGraph, AnObjectInNoRegionStandingOnAnothersTopIsOnIt) {
   EXPECT_EQ(graph.relations()[0].object, "coffee_table_1");
 }
 
+// The workbench, seen as an object under its region's top, is named as the region.
+TEST(UpdateGraph, AFixtureSeenUnderItsRegionTakesTheRegionsId) {
+  core::ObservedGraph graph;
+  core::RegionVolume top{"workbench", {1.1, 0.0, 0.9}, 0.25, 0.7};
+  top.fixture = "workbench";
+  core::ObjectEvidence bench = observation("workbench", 1.2, 0.0, 0.45);
+  bench.extents = {core::Quantity{1.6, 0.002}, core::Quantity{0.7, 0.002}, core::Quantity{0.9, 0.002}};
+  const auto elsewhere = observation("workbench", 3.0, 0.0, 0.45);
+  EXPECT_EQ(updateGraph(graph, {bench, elsewhere}, {top}, "", settings().association),
+            (std::vector<std::string>{"workbench", "workbench_1"}));
+}
+
 TEST(PerceptionSettings, BadFilesNameTheFieldAndProblem) {
   auto document = core::loadDocument(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
   document["detector"] = "lidar";

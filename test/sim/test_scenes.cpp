@@ -115,6 +115,20 @@ TEST(Variants, ThirtyTwoVariantsWithTheirGroundTruth) {
   }
 }
 
+// A region that is a fixture's top (the workbench) makes the fixture an
+// instance of the segmentation, labelled as a detector would see it.
+TEST(SimWorld, AFixtureARegionNamesIsASegmentedInstanceOfItsCategory) {
+  SimWorld world(kScenes, "workshop", "w01_driver_in_cabinet", 1);
+  const auto& labels = world.instanceLabels();
+  ASSERT_EQ(labels.size(), world.variant().objects.size() + 1);
+  EXPECT_EQ(labels.back().category, "workbench");
+  const int workbench = static_cast<int>(labels.size()) - 1;
+  size_t pixels = 0;
+  for (const auto& view : world.renderViews())
+    for (int instance : world.instanceImage(view)) pixels += instance == workbench;
+  EXPECT_GT(pixels, 1000u);
+}
+
 TEST(Variants, TheSeedJittersPosesReproduciblyWithinBounds) {
   const auto position = [](unsigned seed) {
     SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", seed);

@@ -21,6 +21,20 @@ std::string newId(std::set<std::string>& taken, const std::string& label) {
   }
 }
 
+// A fixture seen as an object (the workbench under its region's top) is
+// named as its region is, so that the task has one place for both.
+std::string newIdFor(const core::ObjectEvidence& object, const std::vector<core::RegionVolume>& regions,
+                     std::set<std::string>& taken) {
+  const Track footprint = Track::of(object);
+  for (const auto& region : regions) {
+    const bool under = footprint.min_x <= region.floor[0] && region.floor[0] <= footprint.max_x &&
+                       footprint.min_y <= region.floor[1] && region.floor[1] <= footprint.max_y;
+    if (!region.fixture.empty() && region.fixture == object.label && under && taken.insert(region.id).second)
+      return region.id;
+  }
+  return newId(taken, object.label);
+}
+
 std::string regionOf(const core::ObjectEvidence& object, const std::vector<core::RegionVolume>& regions) {
   // The bottom of the object stands in the region, so test a point just above it.
   std::array<double, 3> base = object.position;
@@ -95,7 +109,7 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
   std::vector<std::string> ids;
   for (size_t o = 0; o < observations.size(); ++o) {
     auto& observation = observations[o];
-    observation.id = match[o] >= 0 ? graph.objects()[match[o]].id : newId(taken, observation.label);
+    observation.id = match[o] >= 0 ? graph.objects()[match[o]].id : newIdFor(observation, regions, taken);
     observation.region = regionOf(observation, regions);
     ids.push_back(observation.id);
   }

@@ -169,7 +169,7 @@ std::string mainFile(const SceneDomain& domain, const std::string& objects, cons
 }  // namespace
 
 core::RegionVolume RegionSpec::volumeAt(const double site[3]) const {
-  return {id, {site[0], site[1], site[2]}, area[0], area[1], height};
+  return {id, {site[0], site[1], site[2]}, area[0], area[1], height, fixture_category};
 }
 
 const RegionSpec* SceneDomain::findRegion(const std::string& id) const {
@@ -197,11 +197,11 @@ SceneDomain SceneDomain::load(const std::string& scenes_dir, const std::string& 
     domain.height = static_cast<int>(image.optionalInteger("height").value_or(480));
   }
   const Json* regions = root.has("regions") ? &document.at("regions") : nullptr;
-  if (!regions || !regions->is_object()) diagnostics.add("regions", "must map region ids to {kind, site, area, height, joint, open}");
+  if (!regions || !regions->is_object()) diagnostics.add("regions", "must map region ids to {kind, site, area, height, joint, open, fixture}");
   diagnostics.throwIfAny();
   for (auto it = regions->begin(); it != regions->end(); ++it) {
     FieldReader entry(it.value(), core::childPath("regions", it.key()), diagnostics);
-    entry.rejectUnknownKeys({"kind", "site", "area", "height", "joint", "open"});
+    entry.rejectUnknownKeys({"kind", "site", "area", "height", "joint", "open", "fixture"});
     RegionSpec region;
     region.id = it.key();
     region.kind = entry.requiredString("kind");
@@ -209,6 +209,11 @@ SceneDomain SceneDomain::load(const std::string& scenes_dir, const std::string& 
     region.joint = entry.optionalString("joint", "");
     region.open = entry.optionalNumber("open", 0.0);
     region.height = entry.optionalNumber("height", region.height);
+    if (entry.has("fixture"))
+      core::readSection(entry, "fixture", {"category", "geoms"}, [&](const FieldReader& fixture) {
+        region.fixture_category = fixture.requiredString("category");
+        region.fixture_geoms = fixture.requiredString("geoms");
+      });
     const Json& area = entry.array("area", true);
     if (area.size() == 2 && area[0].is_number() && area[1].is_number()) {
       region.area[0] = area[0];

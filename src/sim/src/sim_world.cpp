@@ -41,11 +41,7 @@ SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, con
       scene_(composeScene(scenes_dir, domain_, variant_, seed)),
       data_(mj_makeData(scene_.model.get())),
       object_of_geom_(model()->ngeom, -1) {
-  for (int geom = 0; geom < model()->ngeom; ++geom) {
-    const std::string object = objectOfGeom(model(), geom);
-    for (size_t i = 0; i < variant_.objects.size() && !object.empty(); ++i)
-      if (variant_.objects[i].id == object) object_of_geom_[geom] = static_cast<int>(i);
-  }
+  labelInstances();
   const int torso = requireId(model(), mjOBJ_BODY, "torso");
   controlled_of_actuator_.assign(model()->nu, -1);
   for (int actuator = 0; actuator < model()->nu; ++actuator) {
@@ -244,6 +240,27 @@ Pose SimWorld::opticalFrame(const std::string& camera) const {
   mju_mulQuat(pose.quaternion, mujoco_quat, half_turn_about_x);
   mju_copy3(pose.position, data_->cam_xpos + 3 * id);
   return pose;
+}
+
+void SimWorld::labelInstances() {
+  for (const auto& object : variant_.objects) {
+    const auto tip = object.size.find("tip_size");
+    instance_labels_.push_back({object.category, object.tip, tip == object.size.end() ? 0.0 : tip->second});
+  }
+  for (int geom = 0; geom < model()->ngeom; ++geom) {
+    const std::string object = objectOfGeom(model(), geom);
+    for (size_t i = 0; i < variant_.objects.size() && !object.empty(); ++i)
+      if (variant_.objects[i].id == object) object_of_geom_[geom] = static_cast<int>(i);
+  }
+  for (const auto& region : domain_.regions) {
+    if (region.fixture_category.empty()) continue;
+    const int instance = static_cast<int>(instance_labels_.size());
+    instance_labels_.push_back({region.fixture_category, "", 0.0});
+    for (int geom = 0; geom < model()->ngeom; ++geom) {
+      const char* name = mj_id2name(model(), mjOBJ_GEOM, geom);
+      if (name && std::string(name).rfind(region.fixture_geoms, 0) == 0) object_of_geom_[geom] = instance;
+    }
+  }
 }
 
 std::vector<int> SimWorld::instanceImage(const CameraImages& images) const {

@@ -20,6 +20,9 @@ struct RegionSpec {
   double open = 0.0;    // joint position when open
   double area[2] = {0, 0};  // half extents (x, y) of where objects may stand
   double height = 0.25;     // how far above its floor something still counts as in it
+  // The fixture this region is the top of (a workbench), which a detector
+  // can see as an object: its category, and the prefix of its geoms' names.
+  std::string fixture_category, fixture_geoms;
 
   // Its volume when the floor site is at `site` (world frame).
   core::RegionVolume volumeAt(const double site[3]) const;

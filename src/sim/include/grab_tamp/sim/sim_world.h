@@ -20,6 +20,13 @@ struct Pose {
 // Gaussian noise of `stddev` metres on every pixel that measured depth.
 void addDepthNoise(CameraImages& images, double stddev, std::mt19937& rng);
 
+// What a segmented instance is, as a detector would recognise it.
+struct InstanceLabel {
+  std::string category;
+  std::string tip_type;  // a driver's or screw's drive, "" for none
+  double tip_size = 0;   // metres, 0 for none
+};
+
 class SimWorld {
  public:
   // Composes and loads the variant, then lets it settle. Images are the
@@ -44,8 +51,10 @@ class SimWorld {
   std::vector<CameraImages> renderViews();
   // A camera's REP-103 optical frame in the world (z forward, x right, y down).
   Pose opticalFrame(const std::string& camera) const;
-  // Per pixel of a render, the index of its object in variant().objects, or -1.
+  // Per pixel of a render, the index of its instance in instanceLabels(), or -1:
+  // the variant's objects in their order, then the fixtures a region names.
   std::vector<int> instanceImage(const CameraImages& images) const;
+  const std::vector<InstanceLabel>& instanceLabels() const { return instance_labels_; }
 
   // Position targets for named robot joints (each has an actuator of its
   // name), and the velocities they move at: the controller feeds those
@@ -64,6 +73,7 @@ class SimWorld {
   const std::string& held() const { return held_; }
 
  private:
+  void labelInstances();
   void driveRegion(const std::string& region, bool open);
   std::vector<int> objectsIn(const RegionSpec& region);
   // Puts the robot's joints named in the file at their positions, and holds them there.
@@ -79,7 +89,8 @@ class SimWorld {
   int held_body_ = -1;
   std::array<int, 2> finger_actuators_{-1, -1};  // set by the first setFingerOpening
   double finger_goal_ = 0;
-  std::vector<int> object_of_geom_;  // index into variant_.objects, -1 for fixtures and the robot
+  std::vector<int> object_of_geom_;  // index into instance_labels_, -1 for the robot and unnamed fixtures
+  std::vector<InstanceLabel> instance_labels_;
   struct ControlledDof {
     int dof = -1;
     bool gravity_compensated = false;  // above the torso: head, arm, fingers
