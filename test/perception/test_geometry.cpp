@@ -79,6 +79,22 @@ TEST(Geometry, ACupSeenFromOneSideIsAsWideAsItsRim) {
   EXPECT_NEAR(g.position[1], 0.0, 0.003);
 }
 
+// A tall, small table: its legs hold most of the points, its top spans its box.
+TEST(Geometry, ATallSlenderTableStillHasItsTop) {
+  ShapeSampler sampler(kSpacing, 0.001, 6);
+  sampler.table(0.0, 0.0, 0.2, 0.2, 1.3);
+  const ObjectGeometry g = measured(sampler.cloud());
+  ASSERT_TRUE(g.support.height);
+  EXPECT_NEAR(g.support.height->value, 1.3, 0.004);
+  EXPECT_NEAR(g.support.length->value, 0.2, 0.02);  // voxels of 2-3 cm on so tall a table
+  EXPECT_FALSE(g.cavity.opening) << "legs under a filled top make no cavity";
+  ShapeSampler low(kSpacing, 0.001, 7);
+  low.table(0.0, 0.0, 0.2, 0.2, 0.5);
+  const ObjectGeometry small = measured(low.cloud());
+  EXPECT_FALSE(small.cavity.opening) << "legs under a filled top make no cavity";
+  EXPECT_TRUE(small.support.height);
+}
+
 // The mask of a table with a cup on it takes a few of the cup's points.
 TEST(Geometry, WhatStandsOnATableLeavesItsTopAndHeight) {
   ShapeSampler sampler(kSpacing, 0.001, 4);

@@ -21,7 +21,10 @@ constexpr float kLeafGrowth = 1.5f;
 constexpr double kClusterLeaves = 2.5;  // points this many voxels apart still belong to one object
 constexpr double kHorizontalTolerance = 5.0 * kPi / 180.0;
 constexpr int kSupportIterations = 200;
+constexpr size_t kMinSupportPoints = 10;
+constexpr double kSpanningShare = 0.8;  // of the box's length and width, for a top that holds few of the points
 constexpr size_t kMinCavityPoints = 5;
+constexpr double kMinRimRatio = 0.5;  // of a rim's inner radius to its outer one; a vessel's wall is thin
 constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
 constexpr double kBoundsAtStddevs = 2.0;  // a quantity known only within bounds spans them at this many stddevs
 
@@ -142,7 +145,7 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
   const double inner_radius = quantile(radial, s.opening_percentile);
   const double outer_radius = quantile(radial, 1.0 - s.opening_percentile);
   const double middle = 0.5 * (inner_radius + outer_radius);
-  if (inner_radius <= 0) return;
+  if (inner_radius < kMinRimRatio * outer_radius) return;  // a filled top, with points down to its middle
   size_t top_inside = 0;
   std::vector<double> below_inside;
   for (const auto& p : cloud) {
@@ -163,25 +166,35 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
   g.cavity.inner_depth = floor_seen ? Quantity{depth, std::sqrt(2.0) * u.edge} : boundedDepth(depth, g.extents.height->value, u);
 }
 
-// The largest horizontal plane near the top of the object, if it holds a
-// good fraction of the object's points: a table top, a seat, a tray.
-void measureSupport(const Cloud::ConstPtr& cloud, const GeometrySettings& s, const Uncertainty& u, ObjectGeometry& g) {
-  const std::vector<int> inliers = horizontalPlane(cloud, s.support_plane_tolerance, kSupportIterations);
-  if (inliers.size() < static_cast<size_t>(s.min_support_fraction * cloud->size()) || inliers.size() < 10) return;
+// The largest horizontal plane in the top of the object: a table top, a
+// seat, a tray. It must hold a good fraction of the object's points or, for a
+// tall or slender table whose legs hold most of them, span the object's box;
+// an open vessel's rim spans its box too, and is no top.
+void measureSupport(const Cloud& cloud, const GeometrySettings& s, const Uncertainty& u, ObjectGeometry& g) {
+  const double object_top = g.position[2] + 0.5 * g.extents.height->value;
+  auto slab = std::make_shared<Cloud>();
+  for (const auto& p : cloud)
+    if (p.z >= object_top - 2 * s.rim_band - s.support_plane_tolerance) slab->push_back(p);
+  if (slab->size() < kMinSupportPoints) return;
+  const std::vector<int> inliers = horizontalPlane(slab, s.support_plane_tolerance, kSupportIterations);
+  if (inliers.size() < kMinSupportPoints) return;
+  const bool holds_most = inliers.size() >= static_cast<size_t>(s.min_support_fraction * cloud.size());
   std::vector<cv::Point2f> top;
   double height = 0;
   for (int i : inliers) {
-    top.emplace_back((*cloud)[i].x, (*cloud)[i].y);
-    height += (*cloud)[i].z;
+    top.emplace_back((*slab)[i].x, (*slab)[i].y);
+    height += (*slab)[i].z;
   }
   height /= static_cast<double>(inliers.size());
-  const double object_top = g.position[2] + 0.5 * g.extents.height->value;
   if (height < object_top - 2 * s.rim_band) return;
   const cv::RotatedRect box = cv::minAreaRect(top);
   std::vector<cv::Point2f> hull;
   cv::convexHull(top, hull);
   const double length = std::max(box.size.width, box.size.height) + s.support_cell;
   const double width = std::min(box.size.width, box.size.height) + s.support_cell;
+  const bool spans_the_box = !g.cavity.opening && length >= kSpanningShare * g.extents.length->value &&
+                             width >= kSpanningShare * g.extents.width->value;
+  if (!holds_most && !spans_the_box) return;
   g.support.height = Quantity{height, u.edge};
   g.support.length = u.extent(length);
   g.support.width = u.extent(width);
@@ -196,7 +209,7 @@ void measureSupport(const Cloud::ConstPtr& cloud, const GeometrySettings& s, con
 Cloud withoutWhatStandsOnTop(const Cloud& cloud, const GeometrySettings& s) {
   const auto shared = std::make_shared<Cloud>(cloud);
   const std::vector<int> inliers = horizontalPlane(shared, s.support_plane_tolerance, kSupportIterations);
-  if (inliers.size() < static_cast<size_t>(s.min_support_fraction * cloud.size()) || inliers.empty()) return cloud;
+  if (inliers.size() < static_cast<size_t>(s.min_support_fraction * cloud.size()) || inliers.size() < kMinSupportPoints) return cloud;
   double height = 0;
   for (int i : inliers) height += cloud[i].z;
   height /= static_cast<double>(inliers.size());
@@ -348,7 +361,7 @@ std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, dou
   const Uncertainty uncertainty{edge};
   measureBox(object, standing_on, settings, uncertainty, g);
   measureCavity(object, settings, uncertainty, g);
-  measureSupport(std::make_shared<Cloud>(object), settings, uncertainty, g);
+  measureSupport(object, settings, uncertainty, g);
   return g;
 }
 
