@@ -202,16 +202,35 @@ void measureSupport(const Cloud& cloud, const GeometrySettings& s, const Uncerta
   g.support.area = Quantity{std::max(cv::contourArea(hull), 0.0) + s.support_cell * (length + width), area.stddev};
 }
 
+struct PlanarBounds {
+  float min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
+  void add(const pcl::PointXYZ& p) {
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x), min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
+  }
+  bool spans(const PlanarBounds& whole) const {
+    return max_x - min_x >= kSpanningShare * (whole.max_x - whole.min_x) &&
+           max_y - min_y >= kSpanningShare * (whole.max_y - whole.min_y);
+  }
+};
+
 // What stands on a table bleeds a few points into the table's mask, above
 // its top, and they would raise its box over the top and hide the plane: a
-// horizontal plane that holds a good part of the cloud, with only a few
-// points above it, is the top, and the points above it are dropped.
+// horizontal plane that holds a good part of the cloud and spans all of it,
+// with only a few points above it, is the top, and the points above it are
+// dropped. (A driver's shaft holds many points too, but its handle, above
+// it, is wider than the shaft's plane.)
 Cloud withoutWhatStandsOnTop(const Cloud& cloud, const GeometrySettings& s) {
   const auto shared = std::make_shared<Cloud>(cloud);
   const std::vector<int> inliers = horizontalPlane(shared, s.support_plane_tolerance, kSupportIterations);
   if (inliers.size() < static_cast<size_t>(s.min_support_fraction * cloud.size()) || inliers.size() < kMinSupportPoints) return cloud;
   double height = 0;
-  for (int i : inliers) height += cloud[i].z;
+  PlanarBounds plane, whole;
+  for (int i : inliers) {
+    height += cloud[i].z;
+    plane.add(cloud[i]);
+  }
+  for (const auto& p : cloud) whole.add(p);
+  if (!plane.spans(whole)) return cloud;
   height /= static_cast<double>(inliers.size());
   Cloud below;
   for (const auto& p : cloud)
