@@ -123,6 +123,8 @@ add_rostest(ros/trial_planning_failure.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_perception_killed.test DEPENDENCIES test_trial)
 # The recorded bag and its replay into rviz under xvfb-run (Python: rosbag, screenshots).
 add_rostest(ros/trial_record.test DEPENDENCIES test_trial)
+# How scripts/sweep_plan.py judges a record against its variant file (Python, hand-made records).
+add_rostest(ros/sweep_judge.test)
 target_link_libraries(test_trial ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 target_include_directories(test_trial PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_trial coordinator_node sim_bridge_node perception_node observed_graph_node fm_spec_node grounding_node
