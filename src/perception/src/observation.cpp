@@ -62,7 +62,6 @@ core::ObjectEvidence evidenceOf(const MergedObject& merged, const ObjectGeometry
   return evidence;
 }
 
-
 std::optional<double> median(std::vector<double> values) {
   if (values.empty()) return std::nullopt;
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
