@@ -8,18 +8,19 @@
 // every region is inspected, with the reason), PLANNING_FAILURE (a grounding
 // but no plan), EXECUTION_FAILURE (the failing step and why), ERROR (which
 // node, why), and PLANNED when ~until is plan: the trial stops with its plan
-// committed but not executed (PGC and NC need no execution). Before PLAN, the regions opened only to look into, holding no
-// object of phi*, are closed again. Every transition is published on ~state
-// with its evidence; every call has a timeout, so a dead or hung node ends
-// the trial as ERROR.
+// committed but not executed (PGC and NC need no execution). Before PLAN,
+// the regions opened only to look into, holding no object of phi*, are
+// closed again. Every transition is published on ~state with its evidence;
+// every call has a timeout, so a dead or hung node ends the trial as ERROR.
 // The plan goes out latched on ~plan; ~markers shows the state and the plan,
 // with the step being executed, over the scene in rviz.
 // The trial record is written to ~output_dir/trial.json, published latched
 // on ~result, and the node exits.
 // Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
-// binary), ~inspection_order (fm | fixed), ~until (execute | plan), ~output_dir, ~call_timeout and
-// ~execution_timeout (wall seconds), ~await_subscribers (how many listeners
-// of ~state, a recorder, to wait for before starting).
+// binary), ~inspection_order (fm | fixed), ~until (execute | plan),
+// ~output_dir, ~call_timeout and ~execution_timeout (wall seconds),
+// ~await_subscribers (how many listeners of ~state, a recorder, to wait for
+// before starting).
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 

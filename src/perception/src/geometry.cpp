@@ -145,7 +145,7 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
   const double inner_radius = quantile(radial, s.opening_percentile);
   const double outer_radius = quantile(radial, 1.0 - s.opening_percentile);
   const double middle = 0.5 * (inner_radius + outer_radius);
-  if (inner_radius < kMinRimRatio * outer_radius) return;  // a filled top, with points down to its middle
+  if (inner_radius <= 0 || inner_radius < kMinRimRatio * outer_radius) return;  // no ring, or a filled top
   size_t top_inside = 0;
   std::vector<double> below_inside;
   for (const auto& p : cloud) {
