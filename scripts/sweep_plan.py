@@ -19,6 +19,7 @@ import fnmatch
 import json
 import os
 import pathlib
+import random
 import signal
 import socket
 import statistics
@@ -55,13 +56,22 @@ def variants(domains, pattern):
 
 
 def free_port():
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
+    """A port below Linux's ephemeral range (32768 up), which the nodes'
+    own connections draw from: a master there cannot lose its port to them.
+    Drawn from the OS's entropy, not `random`'s state, which forked workers share."""
+    while True:
+        port = random.SystemRandom().randrange(12000, 32000)
+        with socket.socket() as probe:
+            try:
+                probe.bind(("127.0.0.1", port))
+                return port
+            except OSError:
+                continue
 
 
-def launch_trial(domain, variant, seed, output, timeout):
-    """Runs trial.launch until PLAN in a master of its own; returns its record (or None) and wall seconds."""
+def launch_trial(domain, variant, seed, output, timeout, launch_args=()):
+    """Runs trial.launch until PLAN in a master of its own, with further
+    `launch_args` ("name:=value"); returns its record (or None) and wall seconds."""
     output.mkdir(parents=True, exist_ok=True)
     record_path = output / "trial.json"
     if record_path.exists():
@@ -71,7 +81,7 @@ def launch_trial(domain, variant, seed, output, timeout):
                ROS_HOSTNAME="127.0.0.1", PATH="/usr/bin:/bin:" + os.environ.get("PATH", ""))
     command = ["bash", "-c", 'source "$0" && exec roslaunch -p "$1" grab_tamp trial.launch "${@:2}"', str(SETUP),
                str(port), f"domain:={domain}", f"variant:={variant}", f"seed:={seed}", "until:=plan",
-               "record:=false", f"output_dir:={output}"]
+               "record:=false", f"output_dir:={output}", *launch_args]
     start = time.monotonic()
     with open(output / "launch.log", "w") as log:
         process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
