@@ -14,7 +14,7 @@
   <light name="fill" pos="-1 0 2.5" dir="0.6 0 -0.8" diffuse="0.3 0.3 0.3" directional="true"/>
   <camera name="front" pos="-0.3 0 1.95" xyaxes="0 -1 0 0.6 0 0.8" fovy="75"/>
   <camera name="left" pos="0.5 1.7 1.8" xyaxes="-1 0 0 0 -0.6 0.8" fovy="60"/>
-  <camera name="right" pos="0.5 -1.7 1.8" xyaxes="1 0 0 0 0.6 0.8" fovy="60"/>
+  <camera name="right" pos="0.5 -1.7 1.8" xyaxes="1 0 0 0 0.6 0.8" fovy="70"/>  <!-- wide enough to hold the bin B1 -->
 
   <!-- The counter: a body 0.88 m high with its top at z = 0.9; drawers open towards the robot (-x). -->
   <geom name="counter_block" type="box" size="0.3 1.0 0.39" pos="1.2 0 0.49" rgba="0.55 0.42 0.3 1" contype="0" conaffinity="0"/>

@@ -54,6 +54,39 @@ TEST_P(EveryVariant, DepthAlongEachCameraAxisMatchesARayCast) {
   }
 }
 
+// Whether a body stands on a base at least a fifth as wide (half-width)
+// as its centre of mass is high above it: a screw on its point does not,
+// and topples as a real one would.
+bool standsStably(const mjModel* model, int body) {
+  double bottom = INFINITY, base = 0;
+  for (int g = model->body_geomadr[body]; g < model->body_geomadr[body] + model->body_geomnum[body]; ++g) {
+    const bool box = model->geom_type[g] == mjGEOM_BOX;
+    const double low = model->geom_pos[3 * g + 2] - (box ? model->geom_size[3 * g + 2] : model->geom_size[3 * g + 1]);
+    if (low >= bottom) continue;
+    bottom = low;
+    base = box ? std::min(model->geom_size[3 * g], model->geom_size[3 * g + 1]) : model->geom_size[3 * g];
+  }
+  return base >= 0.2 * (model->body_ipos[3 * body + 2] - bottom);
+}
+
+// Every object of the variant that can stand (each is composed upright,
+// turned about the vertical only) still stands as it was placed once the
+// scene has settled: no two overlap. And the physics stays finite while
+// every region opens (MuJoCo resets an unstable simulation, time and all).
+TEST_P(EveryVariant, SettlesStablyWithEveryObjectUpright) {
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    SimWorld world(kScenes, GetParam().domain, GetParam().variant, seed);
+    for (const auto& object : world.variant().objects) {
+      const int body = requireId(world.model(), mjOBJ_BODY, object.id);
+      if (!standsStably(world.model(), body)) continue;
+      EXPECT_GT(world.data()->xmat[9 * body + 8], 0.95) << object.id << " has toppled at seed " << seed;
+    }
+    for (const auto& region : world.domain().regions) world.openRegion(region.id);
+    world.step(1.0);
+    EXPECT_EQ(world.data()->warning[mjWARN_BADQACC].number, 0) << "unstable at seed " << seed;
+  }
+}
+
 TEST_P(EveryVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
   SimWorld world(kScenes, GetParam().domain, GetParam().variant, 7);
   std::set<std::string> hidden_regions;

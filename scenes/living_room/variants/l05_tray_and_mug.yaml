@@ -65,7 +65,7 @@ objects:
   category: cup
   shape: vessel
   region: sideboard
-  at: [-0.05, -0.4]
+  at: [-0.13, -0.42]
   yaw: 0.0
   size:
     radius: 0.04
@@ -76,7 +76,7 @@ objects:
   category: cup
   shape: vessel
   region: sideboard
-  at: [-0.05, -0.2]
+  at: [-0.13, -0.30]
   yaw: 0.0
   size:
     radius: 0.04
@@ -87,7 +87,7 @@ objects:
   category: plate
   shape: disc
   region: sideboard
-  at: [-0.05, 0.0]
+  at: [-0.07, -0.10]
   yaw: 0.0
   size:
     radius: 0.1
@@ -97,7 +97,7 @@ objects:
   category: plate
   shape: disc
   region: sideboard
-  at: [-0.05, 0.2]
+  at: [-0.07, 0.13]
   yaw: 0.0
   size:
     radius: 0.1
@@ -107,7 +107,7 @@ objects:
   category: remote
   shape: block
   region: sideboard
-  at: [-0.05, 0.4]
+  at: [0.0, 0.38]
   yaw: 0.0
   size:
     length: 0.18
@@ -118,18 +118,18 @@ objects:
   category: tray
   shape: block
   region: sideboard
-  at: [0.1, -0.3]
+  at: [0.06, -0.36]
   yaw: 0.0
   size:
-    length: 0.4
-    width: 0.3
+    length: 0.24
+    width: 0.18
     height: 0.02
   rgba: [0.6, 0.5, 0.35, 1]
 - id: mug_1
   category: mug
   shape: vessel
   region: sideboard
-  at: [0.1, 0.0]
+  at: [0.10, -0.12]
   yaw: 0.0
   size:
     radius: 0.04

@@ -46,7 +46,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-void OffscreenRenderer::draw(mjData* data, int camera, bool segmentation) {
+void OffscreenRenderer::draw(mjData* data, int camera, bool segmentation, const mjrRect& viewport) {
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera;
   scene_.flags[mjRND_SEGMENT] = segmentation;
@@ -57,20 +57,28 @@ void OffscreenRenderer::draw(mjData* data, int camera, bool segmentation) {
   scene_.flags[mjRND_REFLECTION] = 0;
   scene_.flags[mjRND_SKYBOX] = 0;
   mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  mjr_render(mjrRect{0, 0, width_, height_}, &scene_, &context_);
+  mjr_render(viewport, &scene_, &context_);
 }
 
 CameraImages OffscreenRenderer::render(mjData* data, const std::string& camera_name) {
+  return render(data, camera_name, width_, height_);
+}
+
+CameraImages OffscreenRenderer::render(mjData* data, const std::string& camera_name, int width, int height) {
+  if (width > width_ || height > height_)
+    throw SimError("a " + std::to_string(width) + "x" + std::to_string(height) + " image of " + camera_name +
+                   " is larger than the renderer's " + std::to_string(width_) + "x" + std::to_string(height_));
   const int camera = requireId(model_, mjOBJ_CAMERA, camera_name);
+  const mjrRect viewport{0, 0, width, height};
   CameraImages images;
-  images.intrinsics = intrinsicsFor(model_, camera, width_, height_);
-  const size_t pixels = static_cast<size_t>(width_) * height_;
+  images.intrinsics = intrinsicsFor(model_, camera, width, height);
+  const size_t pixels = static_cast<size_t>(width) * height;
   std::vector<uint8_t> rgb(3 * pixels), ids(3 * pixels);
   std::vector<float> depth(pixels);
-  draw(data, camera, false);
-  mjr_readPixels(rgb.data(), depth.data(), mjrRect{0, 0, width_, height_}, &context_);
-  draw(data, camera, true);
-  mjr_readPixels(ids.data(), nullptr, mjrRect{0, 0, width_, height_}, &context_);
+  draw(data, camera, false, viewport);
+  mjr_readPixels(rgb.data(), depth.data(), viewport, &context_);
+  draw(data, camera, true, viewport);
+  mjr_readPixels(ids.data(), nullptr, viewport, &context_);
 
   // OpenGL reads bottom-up; depth is the non-linear buffer value in [0, 1].
   const double extent = model_->stat.extent;
@@ -78,9 +86,9 @@ CameraImages OffscreenRenderer::render(mjData* data, const std::string& camera_n
   images.rgb.resize(3 * pixels);
   images.depth.resize(pixels);
   images.geom.resize(pixels);
-  for (int row = 0; row < height_; ++row) {
-    const size_t from = static_cast<size_t>(height_ - 1 - row) * width_, to = static_cast<size_t>(row) * width_;
-    for (int col = 0; col < width_; ++col) {
+  for (int row = 0; row < height; ++row) {
+    const size_t from = static_cast<size_t>(height - 1 - row) * width, to = static_cast<size_t>(row) * width;
+    for (int col = 0; col < width; ++col) {
       const size_t source = from + col, target = to + col;
       for (int c = 0; c < 3; ++c) images.rgb[3 * target + c] = rgb[3 * source + c];
       const double buffer = depth[source];

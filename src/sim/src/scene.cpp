@@ -41,7 +41,9 @@ std::string vec(std::initializer_list<double> values) {
   return text;
 }
 
-// MJCF for one object's geoms, in the object's frame (z = 0 is where it stands).
+// MJCF for one object's geoms, in the object's frame (z = 0 is where it
+// stands). Their visible geoms are in group 1 (kObjectGeomGroup), apart from
+// the robot and the fixtures in group 0: the map a robot is given.
 class ShapeWriter {
  public:
   explicit ShapeWriter(const ObjectSpec& object) : object_(object), rgba_(rgbaOf(object)) {}
@@ -72,14 +74,15 @@ class ShapeWriter {
     return text;
   }
   std::string name() { return object_.id + "/" + std::to_string(parts_++); }
+  inline static const std::string kGroup = " group=\"" + std::to_string(kObjectGeomGroup) + "\"";
 
   void box(double hx, double hy, double hz, double x, double y, double z, double yaw = 0) {
     text_ += "<geom name=\"" + name() + "\" type=\"box\" size=\"" + vec({hx, hy, hz}) + "\" pos=\"" + vec({x, y, z}) +
-             "\" euler=\"0 0 " + fmt(yaw) + "\" rgba=\"" + rgba_ + "\"/>";
+             "\" euler=\"0 0 " + fmt(yaw) + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
   }
   void cylinder(double radius, double half_height, double x, double y, double z, const std::string& euler = "0 0 0") {
     text_ += "<geom name=\"" + name() + "\" type=\"cylinder\" size=\"" + vec({radius, half_height}) + "\" pos=\"" +
-             vec({x, y, z}) + "\" euler=\"" + euler + "\" rgba=\"" + rgba_ + "\"/>";
+             vec({x, y, z}) + "\" euler=\"" + euler + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
   }
 
   // Thin cylinders sink into boxes under MuJoCo's convex collision, so a flat
@@ -87,7 +90,7 @@ class ShapeWriter {
   // (in geom group 3, which is not rendered).
   void flatCylinder(double radius, double half_height, double z) {
     text_ += "<geom name=\"" + name() + "\" type=\"cylinder\" size=\"" + vec({radius, half_height}) + "\" pos=\"" +
-             vec({0, 0, z}) + "\" contype=\"0\" conaffinity=\"0\" rgba=\"" + rgba_ + "\"/>";
+             vec({0, 0, z}) + "\" contype=\"0\" conaffinity=\"0\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
     text_ += "<geom name=\"" + name() + "\" type=\"box\" group=\"3\" size=\"" + vec({0.7 * radius, 0.7 * radius, half_height}) +
              "\" pos=\"" + vec({0, 0, z}) + "\" rgba=\"0 0 0 0\"/>";
   }
@@ -157,9 +160,10 @@ std::string readDomainFile(const SceneDomain& domain, const std::string& file) {
 // The scene before objects: robot and fixtures, to find the regions' sites.
 std::string mainFile(const SceneDomain& domain, const std::string& objects, const std::string& equality = "") {
   return "<mujoco model=\"" + domain.name + "\">\n"
-         "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+         "  <compiler angle=\"radian\" autolimits=\"true\" boundinertia=\"1e-7\"/>\n"
          "  <option timestep=\"0.002\" cone=\"elliptic\"/>\n"
-         "  <visual><global offwidth=\"" + std::to_string(domain.width) + "\" offheight=\"" + std::to_string(domain.height) +
+         "  <visual><global offwidth=\"" + std::to_string(kHeadCameraScale * domain.width) + "\" offheight=\"" +
+         std::to_string(kHeadCameraScale * domain.height) +
          "\"/><quality offsamples=\"0\"/><map znear=\"0.01\"/></visual>\n"
          "  <worldbody>\n    <include file=\"robot.xml\"/>\n    <include file=\"fixtures.xml\"/>\n" + objects +
          "  </worldbody>\n  <actuator><include file=\"robot_actuators.xml\"/></actuator>\n" +

@@ -224,10 +224,16 @@ void SimWorld::detach() {
 }
 
 std::vector<CameraImages> SimWorld::renderViews() {
-  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model(), domain_.width, domain_.height);
   std::vector<CameraImages> views;
-  for (const auto& camera : domain_.cameras) views.push_back(renderer_->render(data(), camera));
+  for (const auto& camera : domain_.cameras) views.push_back(render(camera));
   return views;
+}
+
+CameraImages SimWorld::render(const std::string& camera) {
+  if (!renderer_)
+    renderer_ = std::make_unique<OffscreenRenderer>(model(), kHeadCameraScale * domain_.width, kHeadCameraScale * domain_.height);
+  if (camera == kHeadCamera) return renderer_->render(data(), camera);
+  return renderer_->render(data(), camera, domain_.width, domain_.height);
 }
 
 Pose SimWorld::opticalFrame(const std::string& camera) const {

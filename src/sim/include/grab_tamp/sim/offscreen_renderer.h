@@ -35,10 +35,12 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
+  // At the renderer's size, or smaller (throws SimError when larger).
   CameraImages render(mjData* data, const std::string& camera);
+  CameraImages render(mjData* data, const std::string& camera, int width, int height);
 
  private:
-  void draw(mjData* data, int camera, bool segmentation);
+  void draw(mjData* data, int camera, bool segmentation, const mjrRect& viewport);
 
   const mjModel* model_;
   int width_, height_;

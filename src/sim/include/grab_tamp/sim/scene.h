@@ -14,6 +14,15 @@
 
 namespace grab_tamp::sim {
 
+// The MuJoCo geom group of the objects' visible geoms; the robot and the
+// fixtures (the map) are in group 0.
+inline constexpr int kObjectGeomGroup = 1;
+
+// The robot's own camera, on its pan/tilt head: the closer look's sensor,
+// with this many times the scene cameras' resolution along each axis.
+inline constexpr const char* kHeadCamera = "head_camera";
+inline constexpr int kHeadCameraScale = 2;
+
 struct RegionSpec {
   std::string id, kind, site;
   std::string joint;    // the articulation that opens it; empty for open surfaces

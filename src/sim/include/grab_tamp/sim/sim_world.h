@@ -48,7 +48,11 @@ class SimWorld {
   // SimError for an unknown region.
   void openRegion(const std::string& region);
   void closeRegion(const std::string& region);
+  // The domain's scene cameras, in its order.
   std::vector<CameraImages> renderViews();
+  // One camera of the model: a scene camera at the domain's image size, the
+  // robot's head camera at kHeadCameraScale times it.
+  CameraImages render(const std::string& camera);
   // A camera's REP-103 optical frame in the world (z forward, x right, y down).
   Pose opticalFrame(const std::string& camera) const;
   // Per pixel of a render, the index of its instance in instanceLabels(), or -1:
