@@ -3,6 +3,7 @@
 # the perception node under the same name.
 detector: sim                 # sim | yolo_world
 min_mask_pixels: 12           # smaller detections carry too little depth to measure
+border_margin: 2              # pixels: a detection this close to the image's edge is cut by it, not measured from that view
 
 geometry:
   voxel_leaf: 0.002           # voxel grid of the merged cloud,

@@ -1,9 +1,11 @@
 // perception: the ~observe service. Keeps the latest images of every scene
-// camera; a request waits for a fresh set of each requested view (stamped
-// at or after the request), looks up the cameras' poses on tf, and runs the
-// detector and the geometry. Parameters: ~perception (config/perception.yaml,
-// loaded as rosparams; ~detector overrides its backend), ~views, ~seed,
-// ~image_timeout (s, wall), ~world_frame.
+// camera (~views); a request waits for a fresh set of each requested view
+// (stamped at or after the request), looks up the cameras' poses on tf, and
+// runs the detector and the geometry. A view of ~look_views (the robot's
+// head camera) is subscribed to only while a request asks for it, so that
+// it is rendered only then. Parameters: ~perception (config/perception.yaml,
+// loaded as rosparams; ~detector overrides its backend), ~views,
+// ~look_views, ~seed, ~image_timeout (s, wall), ~world_frame.
 #include <pcl/console/print.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -28,7 +30,7 @@ namespace {
 using namespace grab_tamp;
 
 struct Settings {
-  std::vector<std::string> views;
+  std::vector<std::string> views, look_views;
   double image_timeout = 5.0;
   std::string world_frame = "world";
   bool needs_segmentation = false;
@@ -62,15 +64,8 @@ class PerceptionNode {
  public:
   PerceptionNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings,
                  std::unique_ptr<perception::ObservationPipeline> pipeline)
-      : settings_(std::move(settings)), pipeline_(std::move(pipeline)), tf_listener_(tf_buffer_) {
-    for (const auto& view : settings_.views) {
-      const std::string base = "/camera/" + view;
-      subscribers_.push_back(nh.subscribe<sensor_msgs::Image>(base + "/rgb/image_raw", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::rgb); }));
-      subscribers_.push_back(nh.subscribe<sensor_msgs::Image>(base + "/depth/image_raw", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::depth); }));
-      subscribers_.push_back(nh.subscribe<sensor_msgs::CameraInfo>(base + "/camera_info", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::info); }));
-      if (settings_.needs_segmentation)
-        subscribers_.push_back(nh.subscribe<sensor_msgs::Image>(base + "/segmentation/image_raw", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::segmentation); }));
-    }
+      : nh_(nh), settings_(std::move(settings)), pipeline_(std::move(pipeline)), tf_listener_(tf_buffer_) {
+    for (const auto& view : settings_.views) subscribeTo(view, subscribers_);
     if (settings_.needs_segmentation)
       subscribers_.push_back(nh.subscribe<InstanceLabels>("/camera/instance_labels", 1, [this](const auto& m) {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -80,6 +75,19 @@ class PerceptionNode {
   }
 
  private:
+  void subscribeTo(const std::string& view, std::vector<ros::Subscriber>& subscribers) {
+    const std::string base = "/camera/" + view;
+    subscribers.push_back(nh_.subscribe<sensor_msgs::Image>(base + "/rgb/image_raw", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::rgb); }));
+    subscribers.push_back(nh_.subscribe<sensor_msgs::Image>(base + "/depth/image_raw", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::depth); }));
+    subscribers.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(base + "/camera_info", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::info); }));
+    if (settings_.needs_segmentation)
+      subscribers.push_back(nh_.subscribe<sensor_msgs::Image>(base + "/segmentation/image_raw", 1, [this, view](const auto& m) { store(view, m, &CameraStreams::segmentation); }));
+  }
+
+  bool known(const std::vector<std::string>& views, const std::string& view) const {
+    return std::find(views.begin(), views.end(), view) != views.end();
+  }
+
   template <typename Msg>
   void store(const std::string& view, const Msg& msg, Msg CameraStreams::*slot) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -90,6 +98,9 @@ class PerceptionNode {
   bool observe(Observe::Request& request, Observe::Response& response) {
     const ros::Time since = ros::Time::now();
     const std::vector<std::string> views = request.views.empty() ? settings_.views : request.views;
+    std::vector<ros::Subscriber> looking;  // the look views of this request, while it lasts
+    for (const auto& view : views)
+      if (known(settings_.look_views, view) && !known(settings_.views, view)) subscribeTo(view, looking);
     try {
       std::vector<perception::SensorFrame> frames;
       for (const auto& [view, streams] : waitForImages(views, since)) frames.push_back(frameOf(view, streams));
@@ -110,8 +121,8 @@ class PerceptionNode {
 
   std::vector<std::pair<std::string, CameraStreams>> waitForImages(const std::vector<std::string>& views, const ros::Time& since) {
     for (const auto& view : views)
-      if (std::find(settings_.views.begin(), settings_.views.end(), view) == settings_.views.end())
-        throw perception::PerceptionError("unknown view '" + view + "' (this node subscribes to ~views)");
+      if (!known(settings_.views, view) && !known(settings_.look_views, view))
+        throw perception::PerceptionError("unknown view '" + view + "' (this node knows ~views and ~look_views)");
     std::unique_lock<std::mutex> lock(mutex_);
     const auto ready = [&] {
       if (settings_.needs_segmentation && !labels_) return false;
@@ -158,6 +169,7 @@ class PerceptionNode {
     return frame;
   }
 
+  ros::NodeHandle& nh_;
   Settings settings_;
   std::unique_ptr<perception::ObservationPipeline> pipeline_;
   tf2_ros::Buffer tf_buffer_;
@@ -182,6 +194,7 @@ int main(int argc, char** argv) {
   perception_settings->detector = private_nh.param("detector", perception_settings->detector);
   Settings settings;
   settings.views = private_nh.param("views", std::vector<std::string>{"front", "left", "right"});
+  settings.look_views = private_nh.param("look_views", std::vector<std::string>{"head_camera"});
   settings.image_timeout = private_nh.param("image_timeout", 5.0);
   settings.world_frame = private_nh.param("world_frame", std::string("world"));
   settings.needs_segmentation = perception_settings->detector == "sim";

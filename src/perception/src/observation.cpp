@@ -83,6 +83,11 @@ std::optional<double> surfaceBelow(const SensorFrame& frame, const Detection& de
   return surface;
 }
 
+bool cutByBorder(const cv::Rect& box, const SensorFrame& frame, int margin) {
+  return box.x < margin || box.y < margin || box.x + box.width > frame.camera.width - margin ||
+         box.y + box.height > frame.camera.height - margin;
+}
+
 std::optional<core::ObjectEvidence> measured(const MergedObject& object, const GeometrySettings& g) {
   const Cloud::Ptr cloud = filteredCloud(*object.cloud, g);
   const auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
@@ -133,6 +138,7 @@ std::vector<core::ObjectEvidence> ObservationPipeline::observe(const std::vector
   for (const auto& frame : frames) {
     std::vector<MergedObject> seen;
     for (auto& detection : detector_->detect(frame, vocabulary)) {
+      if (cutByBorder(detection.box, frame, settings_.border_margin)) continue;
       MergedObject object;
       Cloud::Ptr cloud = maskedCloud(frame, detection.box, detection.mask, g.max_range);
       if (const auto surface = surfaceBelow(frame, detection, *cloud, g)) {

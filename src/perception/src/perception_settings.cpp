@@ -106,12 +106,13 @@ PerceptionSettings PerceptionSettings::fromDocument(const core::Json& document, 
   FieldReader root(document, "", diagnostics);
   if (!root.isObject()) diagnostics.add("", "must be a map");
   diagnostics.throwIfAny();
-  root.rejectUnknownKeys({"detector", "min_mask_pixels", "geometry", "association", "sim_detector", "yolo_world"});
+  root.rejectUnknownKeys({"detector", "min_mask_pixels", "border_margin", "geometry", "association", "sim_detector", "yolo_world"});
   PerceptionSettings s;
   s.detector = root.requiredString("detector");
   if (s.detector != "sim" && s.detector != "yolo_world" && !s.detector.empty())
     diagnostics.add("detector", "unknown detector '" + s.detector + "' (expected sim or yolo_world)");
   s.min_mask_pixels = integerInRange(root, "min_mask_pixels", 1, 1000000);
+  s.border_margin = integerInRange(root, "border_margin", 0, 10000);
   readSection(root, "geometry",
               {"voxel_leaf", "max_points", "outlier_neighbours", "outlier_stddev", "min_points", "max_range", "depth_noise", "extent_quantile", "rim_band",
                "opening_percentile", "min_cavity_drop", "support_plane_tolerance", "surface_clearance", "min_support_fraction", "max_above_top_fraction",

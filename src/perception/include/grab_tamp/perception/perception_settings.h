@@ -59,6 +59,9 @@ struct YoloWorldSettings {
 struct PerceptionSettings {
   std::string detector = "sim";
   int min_mask_pixels = 12;
+  // A detection whose box comes this close to the image's edge is cut by
+  // it: its extents there are only bounds, so that view does not measure it.
+  int border_margin = 2;
   GeometrySettings geometry;
   AssociationSettings association;
   SimDetectorSettings sim;
