@@ -21,8 +21,8 @@ add_action_files(DIRECTORY action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)
 
 catkin_package(
-  INCLUDE_DIRS src/core/include src/planning/include src/fm/include src/sim/include src/perception/include src/motion/include
-  LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception grab_tamp_motion
+  INCLUDE_DIRS src/core/include src/planning/include src/fm/include src/sim/include src/perception/include src/motion/include src/coordinator/include
+  LIBRARIES grab_tamp_core grab_tamp_planning grab_tamp_fm grab_tamp_sim grab_tamp_perception grab_tamp_motion grab_tamp_coordinator
   CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs
                  trajectory_msgs actionlib actionlib_msgs tf2_ros tf2_eigen rosgraph_msgs)
 

@@ -30,3 +30,15 @@ limits:
   max_acceleration: 2.0       # rad/s^2
   base_velocity: 0.5          # m/s and rad/s
   base_acceleration: 1.0
+
+look:                         # the closer look with the head camera (re-observation)
+  head_joints: [head_pan, head_tilt]
+  camera: head_camera
+  side_pan: 1.2               # rad the head turns off the base's heading: the arm, ahead, stays out of view
+  max_tilt: 0.9               # rad below the horizontal: steeper, the image sees the torso; low targets are looked at from farther
+  headings: 12                # directions around the target a stand is sought from, nearest the robot first
+  occluder_groups: [0]        # geom groups that can hide the target from the camera: the robot and the map (objects are group 1)
+  sight_margin: 0.05          # m: a line of sight hitting one of them this much short of the target is blocked
+  attempts: 4                 # stands driven to before the look fails
+  head_velocity: 1.0          # rad/s
+  head_acceleration: 2.0      # rad/s^2

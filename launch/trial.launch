@@ -12,6 +12,7 @@
   <arg name="verification_level" default="binary" doc="semantic, unary or binary"/>
   <arg name="inspection_order" default="fm" doc="fm (the FM's pi_R) or fixed (the domain's region order)"/>
   <arg name="until" default="execute" doc="execute (the whole trial) or plan (stop once the plan is made: outcome PLANNED)"/>
+  <arg name="reobserve" default="true" doc="take closer looks with the head camera at what the grounding left unknown (REOBSERVE)"/>
   <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
   <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="record" default="true" doc="record a rosbag of the trial"/>
@@ -42,7 +43,7 @@
     <arg name="verification_level" value="$(arg verification_level)"/>
   </include>
   <include file="$(find grab_tamp)/launch/planner.launch"/>
-  <include if="$(eval arg('until') == 'execute')" file="$(find grab_tamp)/launch/motion.launch">
+  <include if="$(eval arg('until') == 'execute' or arg('reobserve'))" file="$(find grab_tamp)/launch/motion.launch">
     <arg name="domain" value="$(arg domain)"/>
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -54,6 +55,8 @@
     <param name="verification_level" value="$(arg verification_level)"/>
     <param name="inspection_order" value="$(arg inspection_order)"/>
     <param name="until" value="$(arg until)"/>
+    <param name="reobserve" value="$(arg reobserve)"/>
+    <rosparam command="load" file="$(find grab_tamp)/config/look.yaml" ns="look"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="call_timeout" value="$(arg call_timeout)"/>
     <param if="$(arg record)" name="await_subscribers" value="1"/>  <!-- the recorder -->

@@ -7,6 +7,7 @@ float64 score
 uint64 groundings_found
 bool groundings_complete
 grab_tamp/RoleCandidates[] candidates
+grab_tamp/CheckRecord[] relation_failures  # per relation no candidate pair satisfies: its closest failing pair
 uint32 semantic_checks
 uint32 unary_checks
 uint32 binary_checks

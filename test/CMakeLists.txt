@@ -13,6 +13,9 @@ target_compile_definitions(test_core PRIVATE
 add_dependencies(test_core grab_tamp_ground)
 
 # rostest: real master, real nodes.
+catkin_add_gtest(test_coordinator coordinator/test_closer_look.cpp)
+target_link_libraries(test_coordinator grab_tamp_coordinator ${GTEST_MAIN_LIBRARIES})
+
 find_package(rostest REQUIRED)
 add_rostest_gtest(test_grounding_node ros/grounding_node.test ros/test_grounding_node.cpp)
 target_link_libraries(test_grounding_node grab_tamp_conversions ${GTEST_LIBRARIES})
@@ -125,6 +128,7 @@ add_rostest(ros/trial_perception_killed.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_record.test DEPENDENCIES test_trial)
 # How scripts/sweep_plan.py judges a record against its variant file (Python, hand-made records).
 add_rostest(ros/sweep_judge.test)
+add_rostest(ros/reobserve.test)
 target_link_libraries(test_trial ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 target_include_directories(test_trial PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_trial coordinator_node sim_bridge_node perception_node observed_graph_node fm_spec_node grounding_node
@@ -136,8 +140,8 @@ target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LI
 target_compile_definitions(test_motion PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                            GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
-# Manipulation and the action primitives in the simulated Kitchen, on perceived objects.
-foreach(name manipulation primitives)
+# Manipulation, the action primitives and the closer look in the simulated scenes, on perceived objects.
+foreach(name manipulation primitives look)
   catkin_add_gtest(test_${name} motion/test_${name}.cpp)
   target_link_libraries(test_${name} grab_tamp_motion grab_tamp_perception grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,8 +1,15 @@
 // coordinator: Algorithm 1 of the paper as an explicit state machine over
 // the other nodes' services and actions, for one trial:
 //
-//   PROPOSE_SPEC -> OBSERVE -> VERIFY_AND_GROUND -> (INSPECT_NEXT_REGION -> VERIFY_AND_GROUND)*
-//                -> PLAN -> EXECUTE -> DONE
+//   PROPOSE_SPEC -> OBSERVE -> VERIFY_AND_GROUND
+//                -> ((REOBSERVE | INSPECT_NEXT_REGION) -> VERIFY_AND_GROUND)* -> PLAN -> EXECUTE -> DONE
+//
+// REOBSERVE is the closer look (closer_look.h): when the grounding is
+// incomplete for evidence that is unknown, or a role is short of candidates
+// once every region is inspected, the motion executor stands the robot near
+// the object or place and aims its head camera (~look), perception observes
+// through it, and the grounding runs again. Each look, and what it
+// resolved, goes into the trial record under "views".
 //
 // Terminal outcomes: SUCCESS, GROUNDING_FAILURE (no complete grounding once
 // every region is inspected, with the reason), PLANNING_FAILURE (a grounding
@@ -12,17 +19,21 @@
 // the regions opened only to look into, holding no object of phi*, are
 // closed again. Every transition is published on ~state with its evidence;
 // every call has a timeout, so a dead or hung node ends the trial as ERROR.
-// The plan goes out latched on ~plan; ~markers shows the state and the plan,
+// The plan goes out latched on ~plan; ~markers shows the state, the closer
+// looks taken (where the head camera aimed) and the plan,
 // with the step being executed, over the scene in rviz.
 // The trial record is written to ~output_dir/trial.json, published latched
 // on ~result, and the node exits.
 // Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
 // binary), ~inspection_order (fm | fixed), ~until (execute | plan),
+// ~reobserve (bool), ~look/{budget, min_distance, max_distance,
+// focal_pixels, target_pixels, unmeasured_size}, ~look_view (perception's view of the head camera),
 // ~output_dir, ~call_timeout and ~execution_timeout (wall seconds),
 // ~await_subscribers (how many listeners of ~state, a recorder, to wait for
 // before starting).
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <grab_tamp/CloseRegion.h>
 #include <grab_tamp/ExecutePlanAction.h>
@@ -30,6 +41,7 @@
 #include <grab_tamp/GoalStatus.h>
 #include <grab_tamp/Ground.h>
 #include <grab_tamp/InspectRegion.h>
+#include <grab_tamp/LookAction.h>
 #include <grab_tamp/Observe.h>
 #include <grab_tamp/PlanTask.h>
 #include <grab_tamp/ProposeSpec.h>
@@ -44,6 +56,7 @@
 #include <nlohmann/json.hpp>
 
 #include "conversions.h"
+#include "grab_tamp/coordinator/closer_look.h"
 #include "grounding_markers.h"
 #include "markers.h"
 
@@ -52,14 +65,16 @@ namespace {
 using namespace grab_tamp;
 using Json = nlohmann::ordered_json;
 using ExecuteClient = actionlib::SimpleActionClient<ExecutePlanAction>;
+using LookClient = actionlib::SimpleActionClient<LookAction>;
 
-enum class State { ProposeSpec, Observe, VerifyAndGround, InspectNextRegion, Plan, Execute, Done };
+enum class State { ProposeSpec, Observe, VerifyAndGround, Reobserve, InspectNextRegion, Plan, Execute, Done };
 
 const char* toString(State state) {
   switch (state) {
     case State::ProposeSpec: return "PROPOSE_SPEC";
     case State::Observe: return "OBSERVE";
     case State::VerifyAndGround: return "VERIFY_AND_GROUND";
+    case State::Reobserve: return "REOBSERVE";
     case State::InspectNextRegion: return "INSPECT_NEXT_REGION";
     case State::Plan: return "PLAN";
     case State::Execute: return "EXECUTE";
@@ -77,6 +92,9 @@ std::string atomText(const std::string& name, const std::vector<std::string>& ar
 
 struct Settings {
   std::string domain = "kitchen", goal_text, level = "binary", inspection_order = "fm", until = "execute", output_dir;
+  bool reobserve = true;
+  coordinator::LookSettings look;
+  std::string look_view = "head_camera";
   double call_timeout = 60.0, execution_timeout = 1800.0;
   int await_subscribers = 0;  // on ~state before the trial starts: a recorder that must see it all
 };
@@ -92,7 +110,7 @@ class Coordinator {
       : nh_(nh), settings_(std::move(settings)), state_pub_(private_nh.advertise<TrialState>("state", 20, true)),
         result_pub_(private_nh.advertise<TrialResult>("result", 1, true)),
         plan_pub_(private_nh.advertise<Plan>("plan", 1, true)),
-        markers_pub_(private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)) {}
+        markers_pub_(private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)), tf_listener_(tf_buffer_) {}
 
   // Runs the trial to its outcome; returns it.
   std::string run() {
@@ -136,6 +154,7 @@ class Coordinator {
       case State::ProposeSpec: return proposeSpec();
       case State::Observe: return observe("");
       case State::VerifyAndGround: return verifyAndGround();
+      case State::Reobserve: return reobserve();
       case State::InspectNextRegion: return inspectNextRegion();
       case State::Plan: return plan();
       case State::Execute: return execute();
@@ -161,8 +180,17 @@ class Coordinator {
 
   // Observes the scene (or the region just opened) and adds what it saw to the graph.
   State observe(const std::string& region) {
+    const size_t seen = observeThrough({}, region);
+    publish(region.empty() ? State::Observe : State::InspectNextRegion,
+            std::to_string(seen) + " objects seen" + (region.empty() ? "" : " in " + region), region);
+    return State::VerifyAndGround;
+  }
+
+  // Observes through `views` (perception's default views when empty); returns how many objects it saw.
+  size_t observeThrough(const std::vector<std::string>& views, const std::string& region) {
     Observe::Request request;
     request.vocabulary = spec_.vocabulary;
+    request.views = views;
     request.region = region;
     const auto seen = call<Observe>("/perception/observe", request);
     if (!seen.success) throw NodeError("perception: " + seen.message);
@@ -172,9 +200,7 @@ class Coordinator {
     const auto updated = call<UpdateGraph>("/observed_graph/update", update);
     if (!updated.success) throw NodeError("observed_graph: " + updated.message);
     graph_ = updated.graph;
-    publish(region.empty() ? State::Observe : State::InspectNextRegion,
-            std::to_string(seen.objects.size()) + " objects seen" + (region.empty() ? "" : " in " + region), region);
-    return State::VerifyAndGround;
+    return seen.objects.size();
   }
 
   State verifyAndGround() {
@@ -187,7 +213,16 @@ class Coordinator {
     grounding_ = response.result;
     checks_ = grounding_.semantic_checks + grounding_.unary_checks + grounding_.binary_checks + grounding_.set_level_checks;
     publish(State::VerifyAndGround, grounding_.sufficient ? "functionally sufficient" : grounding_.reason);
+    const std::vector<coordinator::RoleState> roles = roleStates();
+    if (!looks_.empty() && !views_.back().contains("checks_after"))
+      views_.back()["checks_after"] = checksAfterJson(coordinator::checksAfter(looks_.back(), roles));
     if (grounding_.sufficient) return State::Plan;
+    if (settings_.reobserve)
+      if (auto look = coordinator::nextLook(nodes::fromMsg(graph_), roles, inspectedRegionPoints(), looks_, !nextRegion().empty(),
+                                            settings_.look)) {
+        looks_.push_back(*look);
+        return State::Reobserve;
+      }
     if (nextRegion().empty()) {
       finish("GROUNDING_FAILURE", grounding_.reason);
       return State::Done;
@@ -195,14 +230,114 @@ class Coordinator {
     return State::InspectNextRegion;
   }
 
-  // pi_R: the FM's region order, or the graph's (fixed); the first one not yet inspected.
-  std::string nextRegion() const {
+  // The grounding's candidates per role, and which roles its reason names.
+  std::vector<coordinator::RoleState> roleStates() const {
+    std::vector<coordinator::RoleState> roles;
+    for (const auto& candidates : grounding_.candidates) {
+      coordinator::RoleState role;
+      role.role = candidates.role;
+      role.candidates = candidates.semantic;
+      for (const auto& check : candidates.rejections)
+        if (!check.objects.empty()) addCheck(role, check.objects.front(), check);
+      for (const auto& check : grounding_.relation_failures)  // each of its objects that is a candidate of the role
+        for (const auto& object : check.objects)
+          if (std::find(role.candidates.begin(), role.candidates.end(), object) != role.candidates.end()) addCheck(role, object, check);
+      for (const auto& item : grounding_.reason_items)
+        for (const auto& named : item.roles)
+          if (named == role.role || named.rfind(role.role + "#", 0) == 0) {
+            role.in_reason = true;
+            role.short_of_candidates |= item.kind == ReasonItem::ASSIGNMENT_CONFLICT || item.kind == ReasonItem::UNARY_CHECK_FAILED;
+          }
+      roles.push_back(role);
+    }
+    return roles;
+  }
+
+  static void addCheck(coordinator::RoleState& role, const std::string& object, const CheckRecord& check) {
+    if (check.result == CheckRecord::UNKNOWN) role.unknown.push_back({object, check.predicate});
+    if (check.result == CheckRecord::VIOLATED) role.violated.push_back({object, check.predicate});
+  }
+
+  static Json checksAfterJson(const std::vector<std::pair<std::string, std::string>>& checks) {
+    Json after = Json::array();
+    for (const auto& [predicate, result] : checks) after.push_back({{"predicate", predicate}, {"result", result}});
+    return after;
+  }
+
+  // The closer look chosen by verifyAndGround: the robot stands and aims
+  // its head camera, perception observes through it. A look the robot
+  // cannot take is recorded and the trial goes on without it.
+  State reobserve() {
+    const coordinator::Look& look = looks_.back();
+    publish(State::Reobserve, look.why);
+    Json view = {{"kind", look.kind == coordinator::Look::Kind::Object ? "object" : "place"}, {"subject", look.subject},
+                 {"role", look.role}, {"why", look.why}, {"target", look.target}, {"distance", look.distance}};
+    const LookResult result = lookAt(look);
+    view["success"] = bool(result.success);
+    view["base_moved"] = bool(result.base_moved);
+    view["stand"] = {result.stand.x, result.stand.y, result.stand.theta};
+    view["head"] = {result.pan, result.tilt};
+    if (!result.success) {
+      view["reason"] = result.reason;
+      view["checks_after"] = Json::array();
+      views_.push_back(view);
+      ROS_WARN("coordinator: REOBSERVE: the look at %s failed: %s", look.subject.c_str(), result.reason.c_str());
+      return State::VerifyAndGround;
+    }
+    view["objects_seen"] = observeThrough({settings_.look_view}, "");
+    views_.push_back(view);
+    return State::VerifyAndGround;
+  }
+
+  LookResult lookAt(const coordinator::Look& look) {
+    LookClient client(nh_, "/motion_executor/look", true);
+    if (!client.waitForServer(ros::Duration(settings_.call_timeout))) throw NodeError("motion_executor: its ~look action is not up");
+    LookGoal goal;
+    goal.target.header.frame_id = kWorldFrame;
+    goal.target.point.x = look.target[0];
+    goal.target.point.y = look.target[1];
+    goal.target.point.z = look.target[2];
+    goal.distance = look.distance;
+    client.sendGoal(goal);
+    if (!finishedWithin(client, settings_.call_timeout)) {
+      client.cancelGoal();
+      throw NodeError("motion_executor: the look did not finish within " + std::to_string(settings_.call_timeout) + " s");
+    }
+    return *client.getResult();
+  }
+
+  // pi_R: the FM's region order, or the graph's (fixed), each region once.
+  std::vector<const Region*> regionOrder() const {
     std::vector<std::string> order = settings_.inspection_order == "fm" ? spec_.region_order : std::vector<std::string>{};
     for (const auto& region : graph_.regions) order.push_back(region.id);
+    std::vector<const Region*> regions;
     for (const auto& id : order)
       for (const auto& region : graph_.regions)
-        if (region.id == id && !region.inspected) return id;
+        if (region.id == id && std::find(regions.begin(), regions.end(), &region) == regions.end()) regions.push_back(&region);
+    return regions;
+  }
+
+  // The first region of pi_R not yet inspected.
+  std::string nextRegion() const {
+    for (const Region* region : regionOrder())
+      if (!region->inspected) return region->id;
     return "";
+  }
+
+  // The inspected regions in pi_R's order, at their floors' frames (the domain's map on tf).
+  std::vector<coordinator::RegionPoint> inspectedRegionPoints() {
+    std::vector<coordinator::RegionPoint> points;
+    for (const Region* region : regionOrder()) {
+      if (!region->inspected) continue;
+      try {
+        const auto floor = tf_buffer_.lookupTransform(kWorldFrame, "region_" + region->id, ros::Time(0), ros::Duration(1.0));
+        const auto& t = floor.transform.translation;
+        points.push_back({region->id, {t.x, t.y, t.z}});
+      } catch (const tf2::TransformException& error) {
+        ROS_WARN("coordinator: region %s has no floor frame on tf: %s", region->id.c_str(), error.what());
+      }
+    }
+    return points;
   }
 
   State inspectNextRegion() {
@@ -292,7 +427,8 @@ class Coordinator {
 
   // actionlib's waits count ROS time, which is the simulator's clock here:
   // a stalled simulator would never time out. This waits in wall seconds.
-  static bool finishedWithin(ExecuteClient& client, double seconds) {
+  template <typename Client>
+  static bool finishedWithin(Client& client, double seconds) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
     while (!client.getState().isDone()) {
       if (ros::WallTime::now() > deadline || !ros::ok()) return false;
@@ -352,6 +488,7 @@ class Coordinator {
     status.color = nodes::colour(1, 1, 1);
     status.text = state.state + ": " + state.detail.substr(0, 80);
     array.markers.push_back(status);
+    addLookMarkers(array);
     if (plan_.steps.empty()) return array;
     auto plan = nodes::makeMarker(kWorldFrame, "plan", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
     plan.pose.position = nodes::pointOver(extent, kPlanHeight);
@@ -363,6 +500,27 @@ class Coordinator {
                    atomText(plan_.steps[i].action, plan_.steps[i].args) + "\n";
     array.markers.push_back(plan);
     return array;
+  }
+
+  // Each closer look: a sphere where the head camera aimed, the look's number and subject over it.
+  void addLookMarkers(visualization_msgs::MarkerArray& array) const {
+    for (size_t i = 0; i < looks_.size(); ++i) {
+      const auto& target = looks_[i].target;
+      auto aim = nodes::makeMarker(kWorldFrame, "looks", static_cast<int>(2 * i), visualization_msgs::Marker::SPHERE);
+      aim.pose.position.x = target[0];
+      aim.pose.position.y = target[1];
+      aim.pose.position.z = target[2];
+      aim.scale.x = aim.scale.y = aim.scale.z = kLookMarkerSize;
+      aim.color = nodes::colour(0.3f, 0.8f, 1.0f, 0.6f);
+      auto label = nodes::makeMarker(kWorldFrame, "looks", static_cast<int>(2 * i + 1), visualization_msgs::Marker::TEXT_VIEW_FACING);
+      label.pose = aim.pose;
+      label.pose.position.z += kLookMarkerSize;
+      label.scale.z = 0.04;
+      label.color = aim.color;
+      label.text = "look " + std::to_string(i + 1) + ": " + looks_[i].subject;
+      array.markers.push_back(aim);
+      array.markers.push_back(label);
+    }
   }
 
   void finish(const std::string& outcome, const std::string& reason) {
@@ -381,7 +539,8 @@ class Coordinator {
                    {"domain", settings_.domain}, {"verification_level", settings_.level},
                    {"inspection_order", settings_.inspection_order}, {"phi_star", grounding},
                    {"plan", plan}, {"plan_goals", plan_.steps.empty() ? Json::array() : goals},
-                   {"regions_inspected", inspected_}, {"checks", checks_},
+                   {"regions_inspected", inspected_}, {"reobserve", settings_.reobserve}, {"views", views_},
+                   {"checks", checks_},
                    {"observed_graph", Json::parse(core::graphToJson(nodes::fromMsg(graph_)).dump())}};
     for (const auto& [key, value] : record_.items())
       if (!record.contains(key)) record[key] = value;
@@ -401,14 +560,18 @@ class Coordinator {
   ros::NodeHandle& nh_;
   Settings settings_;
   static constexpr const char* kWorldFrame = "world";
-  static constexpr double kStateHeight = 1.75, kPlanHeight = 1.0, kPlanBeside = 0.9;  // metres
+  static constexpr double kStateHeight = 1.75, kPlanHeight = 1.0, kPlanBeside = 0.9, kLookMarkerSize = 0.06;  // metres
   ros::Publisher state_pub_, result_pub_, plan_pub_, markers_pub_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
   int executing_step_ = -1;
   TaskSpec spec_;
   ObservedGraph graph_;
   GroundingResult grounding_;
   Plan plan_;
   std::vector<std::string> inspected_;
+  std::vector<coordinator::Look> looks_;  // the closer looks taken, in order
+  Json views_ = Json::array();            // and their records
   uint32_t checks_ = 0;
   Json record_ = Json::object(), stage_seconds_ = Json::object();
   std::vector<std::future<bool>> pending_;
@@ -425,6 +588,14 @@ int main(int argc, char** argv) {
   settings.level = private_nh.param("verification_level", settings.level);
   settings.inspection_order = private_nh.param("inspection_order", settings.inspection_order);
   settings.until = private_nh.param("until", settings.until);
+  settings.reobserve = private_nh.param("reobserve", settings.reobserve);
+  settings.look_view = private_nh.param("look_view", settings.look_view);
+  settings.look.budget = private_nh.param("look/budget", settings.look.budget);
+  settings.look.min_distance = private_nh.param("look/min_distance", settings.look.min_distance);
+  settings.look.max_distance = private_nh.param("look/max_distance", settings.look.max_distance);
+  settings.look.focal_pixels = private_nh.param("look/focal_pixels", settings.look.focal_pixels);
+  settings.look.target_pixels = private_nh.param("look/target_pixels", settings.look.target_pixels);
+  settings.look.unmeasured_size = private_nh.param("look/unmeasured_size", settings.look.unmeasured_size);
   settings.output_dir = private_nh.param("output_dir", settings.output_dir);
   settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);
   settings.execution_timeout = private_nh.param("execution_timeout", settings.execution_timeout);
@@ -439,6 +610,13 @@ int main(int argc, char** argv) {
   }
   if (settings.until != "execute" && settings.until != "plan") {
     ROS_FATAL("coordinator: ~until: '%s' is not execute or plan", settings.until.c_str());
+    return 2;
+  }
+  const auto& look = settings.look;
+  if (look.budget < 0 || !(look.min_distance > 0) || !(look.max_distance >= look.min_distance) || !(look.focal_pixels > 0) ||
+      !(look.target_pixels > 0) || !(look.unmeasured_size > 0)) {
+    ROS_FATAL("coordinator: ~look: budget must be >= 0, 0 < min_distance <= max_distance, focal_pixels, target_pixels "
+              "and unmeasured_size > 0");
     return 2;
   }
   if (settings.call_timeout <= 0 || settings.execution_timeout <= 0) {

@@ -9,6 +9,7 @@ add_library(grab_tamp_motion
   src/arm_chain.cpp
   src/grasp.cpp
   src/kinematic_model.cpp
+  src/look.cpp
   src/manipulator.cpp
   src/motion_planner.cpp
   src/motion_settings.cpp

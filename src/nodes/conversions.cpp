@@ -231,6 +231,16 @@ grab_tamp::ObservedGraph toMsg(const core::ObservedGraph& graph) {
   return msg;
 }
 
+grab_tamp::CheckRecord toMsg(const core::CheckRecord& check) {
+  grab_tamp::CheckRecord record;
+  record.predicate = check.predicate;
+  record.objects = check.objects;
+  record.result = core::truthName(check.result.truth);
+  record.margin = check.result.margin;
+  record.detail = check.result.detail;
+  return record;
+}
+
 grab_tamp::GroundingResult toMsg(const core::TaskSpec& spec, const core::ObservedGraph& graph,
                                  const core::GroundingOutcome& outcome) {
   grab_tamp::GroundingResult msg;
@@ -251,17 +261,12 @@ grab_tamp::GroundingResult toMsg(const core::TaskSpec& spec, const core::Observe
     candidates.role = spec.roles[r].id;
     for (int o : role.semantic) candidates.semantic.push_back(graph.objects()[o].id);
     for (int o : role.verified) candidates.verified.push_back(graph.objects()[o].id);
-    for (const auto& rejection : role.rejections) {
-      grab_tamp::CheckRecord record;
-      record.predicate = rejection.predicate;
-      record.objects = rejection.objects;
-      record.result = core::truthName(rejection.result.truth);
-      record.margin = rejection.result.margin;
-      record.detail = rejection.result.detail;
-      candidates.rejections.push_back(record);
-    }
+    for (const auto& rejection : role.rejections) candidates.rejections.push_back(toMsg(rejection));
     msg.candidates.push_back(candidates);
   }
+  for (const auto& relation : outcome.verification.relations)
+    if (relation.checked && relation.satisfied == 0 && relation.closest_failure)
+      msg.relation_failures.push_back(toMsg(*relation.closest_failure));
   msg.semantic_checks = static_cast<uint32_t>(outcome.checks.semantic);
   msg.unary_checks = static_cast<uint32_t>(outcome.checks.unary);
   msg.binary_checks = static_cast<uint32_t>(outcome.checks.binary);

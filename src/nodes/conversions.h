@@ -50,6 +50,7 @@ grab_tamp::ObjectEvidence toMsg(const core::ObjectEvidence& evidence);
 
 grab_tamp::TaskSpec toMsg(const core::TaskSpec& spec);
 grab_tamp::ObservedGraph toMsg(const core::ObservedGraph& graph);
+grab_tamp::CheckRecord toMsg(const core::CheckRecord& check);
 grab_tamp::GroundingResult toMsg(const core::TaskSpec& spec, const core::ObservedGraph& graph,
                                  const core::GroundingOutcome& outcome);
 

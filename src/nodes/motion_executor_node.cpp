@@ -6,7 +6,9 @@
 // and gripper actions; feedback names the step, its action and the phase.
 // The result names the failing step and why (IK failure, planning timeout,
 // collision, grasp lost, precondition not met); a preempted goal stops at
-// once. Parameters: ~scenes_dir, ~domain, ~variant, ~seed (the scene the
+// once. The actionlib server ~look (grab_tamp/Look) takes a closer look
+// with the head camera: it drives the base to a stand near a point and
+// aims the head at it. Parameters: ~scenes_dir, ~domain, ~variant, ~seed (the scene the
 // collision world is built from), ~motion_config, ~primitives_config,
 // ~sim_bridge (its namespace), ~action_timeout (s of wall time per motion).
 #include <actionlib/client/simple_action_client.h>
@@ -21,9 +23,11 @@
 #include <grab_tamp/GetWorldState.h>
 #include <grab_tamp/GripperAction.h>
 #include <grab_tamp/InspectRegion.h>
+#include <grab_tamp/LookAction.h>
 
 #include "conversions.h"
 #include "grab_tamp/core/text.h"
+#include "grab_tamp/motion/look.h"
 #include "grab_tamp/motion/motion_error.h"
 #include "grab_tamp/motion/primitives.h"
 #include "grab_tamp/sim/scene.h"
@@ -34,8 +38,10 @@ using namespace grab_tamp;
 using TrajectoryClient = actionlib::SimpleActionClient<FollowJointTrajectoryAction>;
 using GripperClient = actionlib::SimpleActionClient<GripperAction>;
 using ExecuteServer = actionlib::SimpleActionServer<ExecutePlanAction>;
+using LookServer = actionlib::SimpleActionServer<LookAction>;
 
 constexpr double kConnectSeconds = 10.0;
+constexpr const char* kWorldFrame = "world";
 
 struct Settings {
   std::string scenes_dir, domain, variant, motion_config, primitives_config, sim_bridge = "/sim_bridge";
@@ -45,21 +51,21 @@ struct Settings {
 };
 
 // The sim bridge's actions and services as the motions' Controller. Every
-// wait ends on the goal's preemption (MotionCancelled) or the timeout.
+// wait ends when the goal being served is preempted (MotionCancelled) or on the timeout.
 class BridgeController : public motion::Controller {
  public:
-  BridgeController(ros::NodeHandle& nh, const Settings& settings, ExecuteServer& server)
+  BridgeController(ros::NodeHandle& nh, const Settings& settings, std::function<bool()> preempted)
       : arm_(settings.sim_bridge + "/arm", true), base_(settings.sim_bridge + "/base", true),
-        gripper_(settings.sim_bridge + "/gripper", true),
+        head_(settings.sim_bridge + "/head", true), gripper_(settings.sim_bridge + "/gripper", true),
         inspect_(nh.serviceClient<InspectRegion>(settings.sim_bridge + "/inspect_region")),
         close_(nh.serviceClient<CloseRegion>(settings.sim_bridge + "/close_region")),
-        state_(nh.serviceClient<GetWorldState>(settings.sim_bridge + "/world_state")), server_(server),
+        state_(nh.serviceClient<GetWorldState>(settings.sim_bridge + "/world_state")), preempted_(std::move(preempted)),
         timeout_(settings.action_timeout) {}
 
   // Whether the sim bridge's actions and services are up, waiting at most `seconds`.
   bool connect(double seconds) {
     const ros::Duration wait(seconds);
-    return arm_.waitForServer(wait) && base_.waitForServer(wait) && gripper_.waitForServer(wait) &&
+    return arm_.waitForServer(wait) && base_.waitForServer(wait) && head_.waitForServer(wait) && gripper_.waitForServer(wait) &&
            ros::service::waitForService(state_.getService(), static_cast<int>(seconds * 1000));
   }
 
@@ -68,6 +74,9 @@ class BridgeController : public motion::Controller {
   }
   void followBase(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) override {
     follow(base_, joints, trajectory);
+  }
+  void followHead(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) override {
+    follow(head_, joints, trajectory);
   }
   void open(double width) override { grip(width, false); }
   std::string close(double width) override { return grip(width, true).object_id; }
@@ -100,7 +109,7 @@ class BridgeController : public motion::Controller {
     client.sendGoal(goal);
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_);
     while (!client.waitForResult(ros::Duration(0.01))) {
-      if (server_.isPreemptRequested() || !ros::ok()) {
+      if (preempted_() || !ros::ok()) {
         client.cancelGoal();
         throw motion::MotionCancelled("preempted during " + what);
       }
@@ -131,10 +140,10 @@ class BridgeController : public motion::Controller {
     return *gripper_.getResult();
   }
 
-  TrajectoryClient arm_, base_;
+  TrajectoryClient arm_, base_, head_;
   GripperClient gripper_;
   ros::ServiceClient inspect_, close_, state_;
-  ExecuteServer& server_;
+  std::function<bool()> preempted_;
   double timeout_;
 };
 
@@ -150,10 +159,13 @@ class MotionExecutor {
         motion_(motion::MotionSettings::load(settings_.motion_config)),
         primitives_(motion::PrimitiveSettings::load(settings_.primitives_config)),
         server_(nh, "execute_plan", [this](const ExecutePlanGoalConstPtr& goal) { execute(*goal); }, false),
-        controller_(nh_, settings_, server_), graph_(nh_.serviceClient<GetGraph>(settings_.graph_service)) {
+        look_server_(nh, "look", [this](const LookGoalConstPtr& goal) { look(*goal); }, false),
+        controller_(nh_, settings_, [this] { return server_.isPreemptRequested() || look_server_.isPreemptRequested(); }),
+        graph_(nh_.serviceClient<GetGraph>(settings_.graph_service)) {
     if (!primitives_.domains.count(settings_.domain))
       throw motion::MotionError(settings_.primitives_config + ": binds no actions for domain '" + settings_.domain + "'");
     server_.start();
+    look_server_.start();
   }
 
  private:
@@ -196,6 +208,47 @@ class MotionExecutor {
     }
   }
 
+  void look(const LookGoal& goal) {
+    LookResult result;
+    try {
+      if (goal.target.header.frame_id != kWorldFrame)
+        return failLook(result, "the target must be in the " + std::string(kWorldFrame) + " frame, not '" + goal.target.header.frame_id + "'");
+      if (!(goal.distance > 0)) return failLook(result, "the distance must be > 0 m");
+      if (!controller_.connect(kConnectSeconds))
+        return failLook(result, "error: the sim bridge's actions (" + settings_.sim_bridge + ") are not up");
+      motion::Manipulator manipulator(scene_.model.get(), motion_, controller_, static_cast<unsigned>(settings_.seed));
+      LookFeedback feedback;
+      manipulator.onPhase([&](const std::string& phase) {
+        feedback.phase = phase;
+        look_server_.publishFeedback(feedback);
+      });
+      motion::Looker looker(scene_.model.get(), motion_, manipulator, controller_);
+      const auto& p = goal.target.point;
+      const motion::LookOutcome outcome = looker.look(Eigen::Vector3d(p.x, p.y, p.z), goal.distance);
+      result.stand.x = outcome.stand.x;
+      result.stand.y = outcome.stand.y;
+      result.stand.theta = outcome.stand.yaw;
+      result.pan = outcome.head.pan;
+      result.tilt = outcome.head.tilt;
+      result.base_moved = outcome.base_moved;
+      if (!outcome.outcome)
+        return failLook(result, std::string(motion::toString(outcome.outcome.failure)) + ": " + outcome.outcome.detail);
+      result.success = true;
+      look_server_.setSucceeded(result);
+    } catch (const motion::MotionCancelled& cancelled) {
+      result.reason = cancelled.what();
+      look_server_.setPreempted(result, result.reason);
+    } catch (const std::exception& error) {
+      failLook(result, std::string("error: ") + error.what());
+    }
+  }
+
+  void failLook(LookResult& result, const std::string& reason) {
+    result.reason = reason;
+    ROS_WARN("motion_executor: look failed: %s", reason.c_str());
+    look_server_.setAborted(result, reason);
+  }
+
   void fail(ExecutePlanResult& result, int step, const std::string& reason) {
     result.failed_step = step;
     result.reason = reason;
@@ -233,6 +286,7 @@ class MotionExecutor {
   motion::MotionSettings motion_;
   motion::PrimitiveSettings primitives_;
   ExecuteServer server_;
+  LookServer look_server_;
   BridgeController controller_;
   ros::ServiceClient graph_;
 };

@@ -1,12 +1,14 @@
 // sim_bridge: the MuJoCo world as a ROS node. Publishes /clock (sim time),
 // /tf (the robot's links from world -> base_link, region_<id> floor frames),
 // ~robot_markers (the robot's geometry on its links, latched), /joint_states and,
-// per scene camera, /camera/<view>/{rgb,depth,segmentation}/image_raw and
-// camera_info, with latched /camera/instance_labels for the segmentation
-// (the sim detector's input). Services ~reset, ~inspect_region (open and
-// render), ~close_region, ~world_state (qpos, for the motion executor's
-// collision world) and ~goal_status (evaluation only); actions ~arm and
-// ~base (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
+// per scene camera and the robot's head_camera,
+// /camera/<view>/{rgb,depth,segmentation}/image_raw and camera_info, with
+// latched /camera/instance_labels for the segmentation (the sim detector's
+// input). A camera is rendered only while one of its topics has a
+// subscriber. Services ~reset, ~inspect_region (open and render),
+// ~close_region, ~world_state (qpos, for the motion executor's collision
+// world) and ~goal_status (evaluation only); actions ~arm, ~base and ~head
+// (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
 // ~publish_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
 // possible), ~process_config, ~depth_noise (stddev in metres, seeded).
@@ -175,13 +177,17 @@ class SimBridge {
         robot_markers_(private_nh.advertise<visualization_msgs::MarkerArray>("robot_markers", 1, true)),
         arm_(private_nh, "arm", [this](const auto& goal) { followTrajectory(goal, arm_, "arm"); }, false),
         base_(private_nh, "base", [this](const auto& goal) { followTrajectory(goal, base_, "base"); }, false),
+        head_(private_nh, "head", [this](const auto& goal) { followTrajectory(goal, head_, "head"); }, false),
         gripper_(private_nh, "gripper", [this](const auto& goal) { grip(goal); }, false) {
     load(settings_.variant, static_cast<unsigned>(settings_.seed));
-    for (const auto& camera : world_->domain().cameras) {
-      rgb_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/rgb/image_raw", 2));
-      depth_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/depth/image_raw", 2));
-      info_.push_back(nh.advertise<sensor_msgs::CameraInfo>("/camera/" + camera + "/camera_info", 2));
-      segmentation_.push_back(nh.advertise<sensor_msgs::Image>("/camera/" + camera + "/segmentation/image_raw", 2));
+    cameras_ = world_->domain().cameras;
+    cameras_.push_back(sim::kHeadCamera);
+    for (const auto& camera : cameras_) {
+      const std::string base = "/camera/" + camera;
+      outputs_.push_back({nh.advertise<sensor_msgs::Image>(base + "/rgb/image_raw", 2),
+                          nh.advertise<sensor_msgs::Image>(base + "/depth/image_raw", 2),
+                          nh.advertise<sensor_msgs::CameraInfo>(base + "/camera_info", 2),
+                          nh.advertise<sensor_msgs::Image>(base + "/segmentation/image_raw", 2)});
     }
     services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
     services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
@@ -190,6 +196,7 @@ class SimBridge {
     services_.push_back(private_nh.advertiseService("world_state", &SimBridge::worldState, this));
     arm_.start();
     base_.start();
+    head_.start();
     gripper_.start();
   }
 
@@ -287,26 +294,29 @@ class SimBridge {
     auto frames = regionFrames();
     for (const auto& link : sim::robotLinks(model, world_->data()))
       frames.push_back(transformMsg(link.frame, link.in_parent.position, link.in_parent.quaternion, now(), link.parent));
-    frames.push_back(cameraFrame("head_camera"));
+    frames.push_back(cameraFrame(sim::kHeadCamera));
     tf_.sendTransform(frames);
   }
 
-  // The scene cameras' views, with the depth sensor's noise.
-  std::vector<sim::CameraImages> sensedViews() {
-    auto views = world_->renderViews();
-    for (auto& view : views) sim::addDepthNoise(view, settings_.depth_noise, depth_noise_);
-    return views;
+  // A camera's view, with the depth sensor's noise.
+  sim::CameraImages sensedView(const std::string& camera) {
+    auto view = world_->render(camera);
+    sim::addDepthNoise(view, settings_.depth_noise, depth_noise_);
+    return view;
   }
 
+  // Every camera someone listens to; the others are not rendered.
   void publishImages() {
-    const auto views = sensedViews();
-    const auto& cameras = world_->domain().cameras;
-    for (size_t i = 0; i < views.size(); ++i) {
-      const std::string frame = cameras[i] + "_optical_frame";
-      rgb_[i].publish(rgbMsg(views[i], now(), frame));
-      depth_[i].publish(depthMsg(views[i], now(), frame));
-      info_[i].publish(cameraInfo(views[i].intrinsics, now(), frame));
-      segmentation_[i].publish(segmentationMsg(world_->instanceImage(views[i]), views[i].intrinsics, now(), frame));
+    for (size_t i = 0; i < cameras_.size(); ++i) {
+      CameraOutputs& out = outputs_[i];
+      if (!out.listened()) continue;
+      const auto view = sensedView(cameras_[i]);
+      const std::string frame = cameras_[i] + "_optical_frame";
+      out.rgb.publish(rgbMsg(view, now(), frame));
+      out.depth.publish(depthMsg(view, now(), frame));
+      out.info.publish(cameraInfo(view.intrinsics, now(), frame));
+      if (out.segmentation.getNumSubscribers() > 0)
+        out.segmentation.publish(segmentationMsg(world_->instanceImage(view), view.intrinsics, now(), frame));
     }
   }
 
@@ -327,12 +337,12 @@ class SimBridge {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
       world_->openRegion(request.region);
-      const auto views = sensedViews();
-      for (size_t i = 0; i < views.size(); ++i) {
-        const std::string frame = world_->domain().cameras[i] + "_optical_frame";
-        response.rgb.push_back(rgbMsg(views[i], now(), frame));
-        response.depth.push_back(depthMsg(views[i], now(), frame));
-        response.camera_info.push_back(cameraInfo(views[i].intrinsics, now(), frame));
+      for (const auto& camera : world_->domain().cameras) {
+        const auto view = sensedView(camera);
+        const std::string frame = camera + "_optical_frame";
+        response.rgb.push_back(rgbMsg(view, now(), frame));
+        response.depth.push_back(depthMsg(view, now(), frame));
+        response.camera_info.push_back(cameraInfo(view.intrinsics, now(), frame));
       }
       response.success = true;
     } catch (const sim::SimError& error) {
@@ -479,14 +489,21 @@ class SimBridge {
     double start = 0;
     bool done = false;
   };
-  std::map<std::string, ActiveTrajectory> active_;  // by action: arm, base
+  std::map<std::string, ActiveTrajectory> active_;  // by action: arm, base, head
   ros::Publisher clock_, joints_, instance_labels_, robot_markers_;
-  std::vector<ros::Publisher> rgb_, depth_, info_, segmentation_;
+  struct CameraOutputs {
+    ros::Publisher rgb, depth, info, segmentation;
+    bool listened() const {
+      return rgb.getNumSubscribers() + depth.getNumSubscribers() + info.getNumSubscribers() + segmentation.getNumSubscribers() > 0;
+    }
+  };
+  std::vector<std::string> cameras_;  // the scene's, then the head camera
+  std::vector<CameraOutputs> outputs_;  // one per camera
   std::mt19937 depth_noise_;
   std::vector<ros::ServiceServer> services_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  TrajectoryServer arm_, base_;
+  TrajectoryServer arm_, base_, head_;
   GripperServer gripper_;
 };
 

@@ -25,6 +25,9 @@ class SimController : public motion::Controller {
   void followBase(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) override {
     follow(joints, trajectory);
   }
+  void followHead(const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) override {
+    follow(joints, trajectory);
+  }
   void open(double width) override {
     world_.detach();
     markHeld();

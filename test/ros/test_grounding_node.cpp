@@ -57,6 +57,26 @@ TEST(GroundingNode, InitialViewReportsTheMissingRoles) {
   EXPECT_NE(response.result.reason.find("role 'stirrer'"), std::string::npos) << response.result.reason;
 }
 
+// No driver's tip fits the screw: the relation's closest failing pair comes
+// back with the check, for the coordinator to look at again.
+TEST(GroundingNode, ARelationNoPairSatisfiesComesBackWithItsClosestPair) {
+  Ground::Request request;
+  request.spec = nodes::toMsg(core::loadTaskSpec(std::string(GRAB_TAMP_CONFIG_DIR) + "/specs/workshop.yaml", predicates()));
+  request.graph =
+      nodes::toMsg(core::loadObservedGraph(std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/workshop_after_cabinet.json"));
+  for (auto& object : request.graph.objects)
+    if (object.id == "driver_phillips_2") object.tip_type = "torx";
+  const Ground::Response response = call(request);
+  ASSERT_TRUE(response.success) << response.message;
+  EXPECT_FALSE(response.result.sufficient);
+  ASSERT_EQ(response.result.relation_failures.size(), 1U);
+  const CheckRecord& failure = response.result.relation_failures[0];
+  EXPECT_EQ(failure.predicate, "FITS_TOOL_HEAD");
+  EXPECT_EQ(failure.result, CheckRecord::VIOLATED);
+  ASSERT_EQ(failure.objects.size(), 2U);
+  EXPECT_EQ(failure.objects[1], "screw_phillips_4");
+}
+
 TEST(GroundingNode, MalformedRequestsGetAClearMessage) {
   Ground::Request request = kitchenRequest("kitchen_initial.json");
   request.spec.roles[0].cardinality = 0;

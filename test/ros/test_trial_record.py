@@ -134,12 +134,16 @@ class TrialRecord(unittest.TestCase):
     def test_the_bag_holds_every_transition_and_the_outcome(self):
         self.assertEqual(self.result.outcome, "GROUNDING_FAILURE", self.result.reason)
         inspected = len(self.record["regions_inspected"])
-        # PROPOSE_SPEC, OBSERVE, VERIFY_AND_GROUND, then per region INSPECT_NEXT_REGION and VERIFY_AND_GROUND.
-        self.assertEqual(len(self.states), 3 + 2 * inspected, self.states)
+        looks = len(self.record["views"])
+        self.assertGreater(looks, 0, "one cup: the coordinator looks again for the second before it gives up")
+        # PROPOSE_SPEC, OBSERVE, VERIFY_AND_GROUND, then per region INSPECT_NEXT_REGION
+        # and per closer look REOBSERVE, each with its VERIFY_AND_GROUND.
+        self.assertEqual(len(self.states), 3 + 2 * (inspected + looks), self.states)
         self.assertEqual(self.states[:3], ["PROPOSE_SPEC", "OBSERVE", "VERIFY_AND_GROUND"])
+        self.assertEqual(self.states.count("REOBSERVE"), looks, self.states)
         self.assertEqual(self.counts.get("/coordinator/result"), 1)
-        self.assertEqual(self.counts.get("/grounding/result"), 1 + inspected)
-        self.assertEqual(self.counts.get("/grounding/markers"), 1 + inspected)
+        self.assertEqual(self.counts.get("/grounding/result"), 1 + inspected + looks)
+        self.assertEqual(self.counts.get("/grounding/markers"), 1 + inspected + looks)
         self.assertGreaterEqual(self.counts.get("/observed_graph/graph", 0), 1 + inspected)
         self.assertEqual(self.types["/coordinator/state"], "grab_tamp/TrialState")
         self.assertEqual(self.types["/grounding/result"], "grab_tamp/GroundingResult")

@@ -318,6 +318,17 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
   return {};
 }
 
+bool Manipulator::standsFree(const BasePose& base) {
+  sync();
+  const BasePose mirrored = kinematics_->base();
+  const Eigen::VectorXd arm = kinematics_->arm();
+  kinematics_->setBase(base);
+  const bool free = !collisions_->armInCollision(drivingPosture(arm));
+  kinematics_->setBase(mirrored);
+  kinematics_->setArm(arm);
+  return free;
+}
+
 bool Manipulator::edgeBaseOut() {
   const auto free = freeBaseNear(kinematics_->base());
   if (!free) return false;

@@ -1,5 +1,7 @@
 #include "grab_tamp/motion/motion_settings.h"
 
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 
 #include "grab_tamp/core/text.h"
@@ -34,7 +36,7 @@ MotionSettings MotionSettings::fromDocument(const core::Json& document, const st
   FieldReader root(document, "", diagnostics);
   if (!root.isObject()) diagnostics.add("", "must be a map");
   diagnostics.throwIfAny();
-  root.rejectUnknownKeys({"robot", "ik", "planning", "limits"});
+  root.rejectUnknownKeys({"robot", "ik", "planning", "limits", "look"});
   MotionSettings s;
   readSection(root, "robot", {"root_body", "arm_joints", "base_joints", "hand_site", "rest_posture"}, [&](const FieldReader& r) {
     s.robot.root_body = r.requiredString("root_body");
@@ -72,6 +74,25 @@ MotionSettings MotionSettings::fromDocument(const core::Json& document, const st
     s.limits.max_acceleration = numberInRange(r, "max_acceleration", 1e-3, 1000);
     s.limits.base_velocity = numberInRange(r, "base_velocity", 1e-3, 100);
     s.limits.base_acceleration = numberInRange(r, "base_acceleration", 1e-3, 1000);
+  });
+  readSection(root, "look", {"head_joints", "camera", "side_pan", "max_tilt", "headings", "occluder_groups", "sight_margin", "attempts", "head_velocity", "head_acceleration"},
+              [&](const FieldReader& r) {
+    s.look.head_joints = r.stringList("head_joints", true);
+    if (s.look.head_joints.size() != 2) diagnostics.add("look.head_joints", "must name the pan and the tilt joint");
+    s.look.camera = r.requiredString("camera");
+    s.look.side_pan = numberInRange(r, "side_pan", 0, 3.2);
+    s.look.max_tilt = numberInRange(r, "max_tilt", 0, 1.6);
+    s.look.headings = static_cast<int>(numberInRange(r, "headings", 1, 360));
+    s.look.occluder_groups.clear();
+    for (const auto& group : r.array("occluder_groups", true)) {
+      if (!group.is_number_integer() || group.get<int>() < 0 || group.get<int>() >= mjNGROUP)
+        diagnostics.add("look.occluder_groups", "must list geom groups, integers 0 to " + std::to_string(mjNGROUP - 1));
+      else s.look.occluder_groups.push_back(group.get<int>());
+    }
+    s.look.sight_margin = numberInRange(r, "sight_margin", 0, 1);
+    s.look.attempts = static_cast<int>(numberInRange(r, "attempts", 1, 100));
+    s.look.head_velocity = numberInRange(r, "head_velocity", 1e-3, 100);
+    s.look.head_acceleration = numberInRange(r, "head_acceleration", 1e-3, 1000);
   });
   diagnostics.throwIfAny();
   return s;

@@ -37,6 +37,7 @@ class Controller {
   virtual ~Controller() = default;
   virtual void followArm(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) = 0;
   virtual void followBase(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) = 0;
+  virtual void followHead(const std::vector<std::string>& joints, const std::vector<TimedPoint>& trajectory) = 0;
   // Opens the fingers to `width`, releasing what they hold.
   virtual void open(double width) = 0;
   // Closes the fingers towards `width` (force-limited, they stop on what is
@@ -79,6 +80,8 @@ class Manipulator {
   std::optional<BasePose> standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading,
                                        const PoseChecks& checks = {});
   Outcome driveBase(const BasePose& goal);
+  // Whether the robot, its arm in the driving posture, stands free of the world at `base`.
+  bool standsFree(const BasePose& base);
   Outcome moveArmTo(const Eigen::VectorXd& goal);
   Outcome moveArmToPose(const Eigen::Isometry3d& hand);
   // To `from`, in a configuration from which the straight hand motion to `to` is continuous.

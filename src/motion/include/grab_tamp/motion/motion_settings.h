@@ -38,11 +38,29 @@ struct LimitSettings {
   double base_velocity = 0.5, base_acceleration = 1.0;
 };
 
+// The closer look: the head's joints and camera, and how the robot stands
+// to look. The head turns `side_pan` off the base's heading, so that the
+// arm's driving posture, ahead of the base, stays out of the image.
+struct LookSettings {
+  std::vector<std::string> head_joints{"head_pan", "head_tilt"};  // pan about z, then tilt about y
+  std::string camera = "head_camera";
+  double side_pan = 1.2;      // rad
+  // Steeper, the lower part of the image sees the robot's own torso: a
+  // stand for a low target is farther away than asked.
+  double max_tilt = 0.9;      // rad below the horizontal
+  int headings = 12;          // directions around the target a stand is sought from, nearest the robot first
+  std::vector<int> occluder_groups{0};  // geom groups that can hide the target: the robot and the map, not the objects
+  double sight_margin = 0.05;  // m: a hit this much short of the target hides it
+  int attempts = 4;           // stands driven to before the look fails
+  double head_velocity = 1.0, head_acceleration = 2.0;  // rad/s, rad/s^2
+};
+
 struct MotionSettings {
   RobotSettings robot;
   IkSettings ik;
   PlanningSettings planning;
   LimitSettings limits;
+  LookSettings look;
 
   // Throws core::InputError naming the file and field.
   static MotionSettings fromDocument(const core::Json& document, const std::string& source);

@@ -1,0 +1,71 @@
+#pragma once
+// The closer look: the robot stands at a chosen distance from a point and
+// points its head camera at it. The stand is sought around the point,
+// nearest the robot's side first, with the head turned to one side of the
+// base (LookSettings::side_pan) so that the arm stays out of the image; the
+// base drives there collision-free (Manipulator::driveBase), then the head
+// turns.
+#include <Eigen/Geometry>
+#include <optional>
+
+#include "grab_tamp/motion/manipulator.h"
+
+namespace grab_tamp::motion {
+
+struct HeadAngles {
+  double pan = 0, tilt = 0;
+};
+
+// The head's joint angles that put `target` on its camera's optical axis
+// with the base at `base`, found on the model's own kinematics; none when
+// they lie outside the joints' ranges.
+class HeadAim {
+ public:
+  HeadAim(const mjModel* model, const MotionSettings& settings);
+  // Mirrors the world's state (qpos): where the articulations stand.
+  void setWorldState(const std::vector<double>& qpos);
+  std::optional<HeadAngles> at(const BasePose& base, const Eigen::Vector3d& target);
+  // Whether nothing of the occluder groups (the robot, the map) lies between
+  // the camera and `target`, the head at `angles` and the base at `base`.
+  bool sees(const BasePose& base, const HeadAngles& angles, const Eigen::Vector3d& target);
+  // Where the camera is and which way it looks, for `base` and `angles`.
+  Eigen::Isometry3d cameraPose(const BasePose& base, const HeadAngles& angles);
+
+ private:
+  KinematicModel kinematics_;
+  LookSettings settings_;
+  int pan_qpos_ = -1, tilt_qpos_ = -1, camera_ = -1;
+  mjtByte occluders_[mjNGROUP] = {};  // the geom groups mj_ray tests, by group
+  double pan_range_[2] = {0, 0}, tilt_range_[2] = {0, 0};
+};
+
+struct LookOutcome {
+  Outcome outcome;
+  BasePose stand;
+  HeadAngles head;
+  bool base_moved = false;
+};
+
+class Looker {
+ public:
+  Looker(const mjModel* model, const MotionSettings& settings, Manipulator& manipulator, Controller& controller);
+  // Stands `distance` metres (horizontally) from `target`, farther for a low
+  // target (LookSettings::max_tilt), and looks at it.
+  LookOutcome look(const Eigen::Vector3d& target, double distance);
+
+ private:
+  // Stands around `target`, nearest `from`'s side first, each with the head angles that aim from it.
+  std::vector<std::pair<BasePose, HeadAngles>> stands(const Eigen::Vector3d& target, double distance, const BasePose& from);
+  std::optional<std::pair<BasePose, HeadAngles>> standAround(const Eigen::Vector3d& target, double distance, double around,
+                                                             double side);
+  void turnHead(const HeadAngles& angles);
+
+  const mjModel* model_;
+  LookSettings settings_;
+  Manipulator& manipulator_;
+  Controller& controller_;
+  KinematicModel kinematics_;
+  HeadAim aim_;
+};
+
+}  // namespace grab_tamp::motion

@@ -1,0 +1,82 @@
+// The closer look in the simulated Living Room: the robot stands near a
+// perceived cup and aims its head camera at it, and the head camera's
+// image, perceived, measures the cup's rim from above.
+#include <gtest/gtest.h>
+
+#include "grab_tamp/motion/look.h"
+#include "grab_tamp/perception/observation.h"
+#include "grab_tamp/sim/robot_links.h"
+#include "motion/sim_controller.h"
+
+namespace grab_tamp::motion {
+namespace {
+
+using test::SimController;
+
+perception::PerceptionSettings perceptionSettings() {
+  return perception::PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+}
+
+MotionSettings motionSettings() { return MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"); }
+
+// The distance from `point` to the camera's optical axis (its -z), and how far ahead along it the point lies.
+std::pair<double, double> offAxis(const Eigen::Isometry3d& camera, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d axis = -camera.linear().col(2), to = point - camera.translation();
+  return {(to - to.dot(axis) * axis).norm(), to.dot(axis)};
+}
+
+TEST(HeadAim, PutsTheTargetOnTheOpticalAxisAndRefusesWhatTheTiltCannotReach) {
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 0);
+  HeadAim aim(world.model(), motionSettings());
+  const BasePose base{0.2, -0.3, 0.4};
+  for (const Eigen::Vector3d target : {Eigen::Vector3d(1.2, 0.5, 0.6), Eigen::Vector3d(0.6, 0.6, 0.9), Eigen::Vector3d(0.9, -0.6, 1.4)}) {
+    const auto angles = aim.at(base, target);
+    ASSERT_TRUE(angles) << target.transpose();
+    const auto [off, ahead] = offAxis(aim.cameraPose(base, *angles), target);
+    EXPECT_LT(off, 1e-3) << target.transpose();
+    EXPECT_GT(ahead, 0) << target.transpose();
+  }
+  EXPECT_FALSE(aim.at(base, Eigen::Vector3d(0.25, -0.3, 3.0)));  // straight above the head
+}
+
+TEST(Look, StandsNearAPerceivedCupAndItsImageMeasuresTheCup) {
+  ompl::RNG::setSeed(11);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "living_room", "l06_remote_on_side_table", 0);
+  const auto settings = perceptionSettings();
+  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 3));
+  std::mt19937 noise(3);
+  const auto seen = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"cup"});
+  // The cup behind another, which the fewest scene cameras see.
+  ASSERT_FALSE(seen.empty());
+  const core::ObjectEvidence cup = *std::min_element(seen.begin(), seen.end(), [](const auto& a, const auto& b) {
+    return a.views.size() < b.views.size();
+  });
+  const Eigen::Vector3d target(cup.position[0], cup.position[1], cup.position[2]);
+
+  SimController controller(world);
+  Manipulator manipulator(world.model(), motionSettings(), controller, 5);
+  Looker looker(world.model(), motionSettings(), manipulator, controller);
+  const LookOutcome look = looker.look(target, 0.5);
+  ASSERT_TRUE(look.outcome) << toString(look.outcome.failure) << ": " << look.outcome.detail;
+  EXPECT_TRUE(look.base_moved);
+  EXPECT_NEAR(std::hypot(look.stand.x - target.x(), look.stand.y - target.y()), 0.5, 0.05);
+
+  const sim::Pose optical = world.opticalFrame(sim::kHeadCamera);  // REP-103: it looks along +z
+  const Eigen::Isometry3d camera = Eigen::Translation3d(optical.position[0], optical.position[1], optical.position[2]) *
+                                   Eigen::Quaterniond(optical.quaternion[0], optical.quaternion[1], optical.quaternion[2],
+                                                      optical.quaternion[3]) *
+                                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  EXPECT_LT(offAxis(camera, target).first, 0.03) << "the head camera does not look at the cup";
+
+  auto images = world.render(sim::kHeadCamera);
+  sim::addDepthNoise(images, 0.001, noise);
+  const auto closer = pipeline.observe({test::sensorFrame(world, sim::kHeadCamera, images)}, {"cup"});
+  const auto same = std::find_if(closer.begin(), closer.end(), [&](const core::ObjectEvidence& e) {
+    return std::hypot(e.position[0] - cup.position[0], e.position[1] - cup.position[1]) < 0.05;
+  });
+  ASSERT_NE(same, closer.end()) << "the head camera's image shows no cup where the look aimed";
+  EXPECT_TRUE(same->cavity.opening) << "the cup's rim is not measured from above";
+}
+
+}  // namespace
+}  // namespace grab_tamp::motion
