@@ -3,8 +3,11 @@
 // render the three views with depth noise, run the configured detector and
 // the geometry, and compare each object's evidence with the variant file's
 // true sizes. Ground truth is read here only, never by perception.
-// Prints Markdown tables: size errors (median, 95th percentile), detector
-// precision and recall, and the time to process one three-view observation.
+// Prints Markdown tables: size errors (median, 95th percentile, bias, and
+// the share of measurements whose true value lies outside their ±3σ) per
+// domain and quantity, then per distance band (from the nearest camera that
+// saw the object), detector precision and recall, and the time to process
+// one three-view observation.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -62,12 +65,50 @@ double quantileOf(std::vector<double> values, double q) {
 
 struct Errors {
   std::vector<double> signed_errors, absolute;
+  size_t outside_3_sigma = 0;
   void add(const std::optional<double>& truth, const core::MaybeQuantity& measured) {
     if (!truth || !measured) return;
     signed_errors.push_back(measured->value - *truth);
     absolute.push_back(std::abs(measured->value - *truth));
+    if (absolute.back() > 3 * measured->stddev) ++outside_3_sigma;
   }
 };
+
+// The rows a measurement counts in: its domain and quantity, and all quantities of its distance band.
+struct Scores {
+  std::map<std::string, Errors> by_quantity, by_band;
+  void add(const std::string& domain, const std::string& quantity, const std::string& band, const std::optional<double>& truth,
+           const core::MaybeQuantity& measured) {
+    by_quantity[domain + " | " + quantity].add(truth, measured);
+    by_band[band].add(truth, measured);
+  }
+};
+
+// Metres from the nearest camera among those that saw the object, in bands.
+std::string distanceBand(sim::SimWorld& world, const core::ObjectEvidence& e) {
+  double nearest = INFINITY;
+  for (const auto& view : e.views) {
+    const sim::Pose camera = world.opticalFrame(view);
+    nearest = std::min(nearest, std::hypot(camera.position[0] - e.position[0], camera.position[1] - e.position[1],
+                                           camera.position[2] - e.position[2]));
+  }
+  if (nearest < 1.5) return "under 1.5 m";
+  if (nearest < 2.5) return "1.5 to 2.5 m";
+  return "2.5 m and more";
+}
+
+// `keys`: the header of the rows' name columns, e.g. "domain | quantity".
+void printTable(const std::string& keys, const std::map<std::string, Errors>& rows) {
+  std::string separator = "|---";
+  for (const char c : keys) separator += c == '|' ? "|---" : "";
+  std::printf("| %s | n | median error (mm) | p95 error (mm) | median bias (mm) | outside ±3σ |\n%s|---|---|---|---|---|\n",
+              keys.c_str(), separator.c_str());
+  for (const auto& [name, e] : rows)
+    if (!e.absolute.empty())
+      std::printf("| %s | %zu | %.1f | %.1f | %+.1f | %.1f%% |\n", name.c_str(), e.absolute.size(), 1000 * quantileOf(e.absolute, 0.5),
+                  1000 * quantileOf(e.absolute, 0.95), 1000 * quantileOf(e.signed_errors, 0.5),
+                  100.0 * e.outside_3_sigma / e.absolute.size());
+}
 
 double planarDistance(const double* a, const std::array<double, 3>& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
@@ -85,7 +126,8 @@ int main(int argc, char** argv) {
     }
   }
   const auto settings = perception::PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
-  std::map<std::string, Errors> errors;
+  Scores scores;
+  Errors every;  // all quantities of all domains
   std::vector<double> observe_ms;
   size_t visible = 0, matched_truth = 0, reported = 0, correct = 0;
   std::mt19937 noise(options.seed);
@@ -132,14 +174,15 @@ int main(int argc, char** argv) {
         ++correct;
         const Truth t = truthOf(world.variant().objects[best]);
         const std::string& shape = world.variant().objects[best].shape;
-        errors["length (" + shape + ")"].add(t.length, e.extents.length);
-        errors["width (" + shape + ")"].add(t.width, e.extents.width);
-        errors["height (" + shape + ")"].add(t.height, e.extents.height);
-        errors["dimensions (all)"].add(t.length, e.extents.length);
-        errors["dimensions (all)"].add(t.width, e.extents.width);
-        errors["dimensions (all)"].add(t.height, e.extents.height);
-        errors["opening"].add(t.opening, e.cavity.opening);
-        errors["inner depth"].add(t.inner_depth, e.cavity.inner_depth);
+        const std::string band = distanceBand(world, e);
+        const std::pair<std::string, std::pair<std::optional<double>, core::MaybeQuantity>> measured[] = {
+            {"length (" + shape + ")", {t.length, e.extents.length}}, {"width (" + shape + ")", {t.width, e.extents.width}},
+            {"height (" + shape + ")", {t.height, e.extents.height}}, {"opening", {t.opening, e.cavity.opening}},
+            {"inner depth", {t.inner_depth, e.cavity.inner_depth}}};
+        for (const auto& [quantity, truth_and_measured] : measured) {
+          scores.add(domain, quantity, band, truth_and_measured.first, truth_and_measured.second);
+          every.add(truth_and_measured.first, truth_and_measured.second);
+        }
       }
       const auto found = std::count(used.begin(), used.end(), true);
       matched_truth += found;
@@ -149,11 +192,10 @@ int main(int argc, char** argv) {
   }
   std::printf("\nPerception vs ground truth: %zu variants, depth noise %.1f mm, detector '%s', seed %u\n\n",
               observe_ms.size(), 1000 * options.depth_noise, settings.detector.c_str(), options.seed);
-  std::printf("| quantity | n | median error (mm) | p95 error (mm) | median bias (mm) |\n|---|---|---|---|---|\n");
-  for (const auto& [name, e] : errors)
-    if (!e.absolute.empty())
-      std::printf("| %s | %zu | %.1f | %.1f | %+.1f |\n", name.c_str(), e.absolute.size(), 1000 * quantileOf(e.absolute, 0.5),
-                  1000 * quantileOf(e.absolute, 0.95), 1000 * quantileOf(e.signed_errors, 0.5));
+  scores.by_band["all"] = every;
+  printTable("domain | quantity", scores.by_quantity);
+  std::printf("\n");
+  printTable("distance from the nearest camera (all quantities)", scores.by_band);
   std::printf("\n| detector | value |\n|---|---|\n| precision | %.3f (%zu of %zu reported) |\n| recall | %.3f (%zu of %zu visible) |\n",
               reported ? static_cast<double>(correct) / reported : 0.0, correct, reported,
               visible ? static_cast<double>(matched_truth) / visible : 0.0, matched_truth, visible);
