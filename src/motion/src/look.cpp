@@ -44,6 +44,8 @@ void HeadAim::setWorldState(const std::vector<double>& qpos) {
   kinematics_.setWorldState(qpos.data());
 }
 
+HeadAngles HeadAim::anglesIn(const std::vector<double>& qpos) const { return {qpos.at(pan_qpos_), qpos.at(tilt_qpos_)}; }
+
 bool HeadAim::sees(const BasePose& base, const HeadAngles& angles, const Eigen::Vector3d& target) {
   const Eigen::Vector3d from = cameraPose(base, angles).translation(), along = target - from;
   const double distance = along.norm();
@@ -80,7 +82,7 @@ std::optional<HeadAngles> HeadAim::at(const BasePose& base, const Eigen::Vector3
 }
 
 Looker::Looker(const mjModel* model, const MotionSettings& settings, Manipulator& manipulator, Controller& controller)
-    : model_(model), settings_(settings.look), manipulator_(manipulator), controller_(controller),
+    : settings_(settings.look), manipulator_(manipulator), controller_(controller),
       kinematics_(model, settings.robot), aim_(model, settings) {}
 
 std::vector<std::pair<BasePose, HeadAngles>> Looker::stands(const Eigen::Vector3d& target, double distance, const BasePose& from) {
@@ -136,7 +138,10 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance) {
     result.stand = reached;
     result.base_moved = std::hypot(reached.x - from.x, reached.y - from.y) > 0.01 || std::abs(reached.yaw - from.yaw) > 0.01;
     const auto aimed = aim_.at(reached, target);  // from where the base stopped
-    if (!aimed) continue;
+    if (!aimed) {
+      result.outcome = {Failure::IkFailure, "look: the head cannot aim at the point from where the base stopped"};
+      continue;
+    }
     result.head = *aimed;
     turnHead(*aimed);
     return result;
@@ -145,12 +150,9 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance) {
 }
 
 void Looker::turnHead(const HeadAngles& angles) {
-  const std::vector<double> state = controller_.worldState();
+  const HeadAngles now = aim_.anglesIn(controller_.worldState());
   Eigen::VectorXd start(2), goal(2);
-  for (int i = 0; i < 2; ++i) {
-    const int joint = mj_name2id(model_, mjOBJ_JOINT, settings_.head_joints[i].c_str());
-    start[i] = state.at(model_->jnt_qposadr[joint]);
-  }
+  start << now.pan, now.tilt;
   goal << angles.pan, angles.tilt;
   controller_.followHead(settings_.head_joints,
                          timeParameterize({start, goal}, settings_.head_velocity, settings_.head_acceleration, kTimeStep));

@@ -24,6 +24,8 @@ class HeadAim {
   HeadAim(const mjModel* model, const MotionSettings& settings);
   // Mirrors the world's state (qpos): where the articulations stand.
   void setWorldState(const std::vector<double>& qpos);
+  // The head's angles in a world state.
+  HeadAngles anglesIn(const std::vector<double>& qpos) const;
   std::optional<HeadAngles> at(const BasePose& base, const Eigen::Vector3d& target);
   // Whether nothing of the occluder groups (the robot, the map) lies between
   // the camera and `target`, the head at `angles` and the base at `base`.
@@ -60,7 +62,6 @@ class Looker {
                                                              double side);
   void turnHead(const HeadAngles& angles);
 
-  const mjModel* model_;
   LookSettings settings_;
   Manipulator& manipulator_;
   Controller& controller_;
