@@ -244,7 +244,7 @@ class Coordinator {
           if (std::find(role.candidates.begin(), role.candidates.end(), object) != role.candidates.end()) addCheck(role, object, check);
       for (const auto& item : grounding_.reason_items)
         for (const auto& named : item.roles)
-          if (named == role.role || named.rfind(role.role + "#", 0) == 0) {
+          if (core::roleOfInstance(named) == role.role) {
             role.in_reason = true;
             role.short_of_candidates |= item.kind == ReasonItem::ASSIGNMENT_CONFLICT || item.kind == ReasonItem::UNARY_CHECK_FAILED;
           }
@@ -277,14 +277,13 @@ class Coordinator {
     view["base_moved"] = bool(result.base_moved);
     view["stand"] = {result.stand.x, result.stand.y, result.stand.theta};
     view["head"] = {result.pan, result.tilt};
-    if (!result.success) {
+    if (result.success) {
+      view["objects_seen"] = observeThrough({settings_.look_view}, "");
+    } else {
       view["reason"] = result.reason;
-      view["checks_after"] = Json::array();
-      views_.push_back(view);
+      view["checks_after"] = Json::array();  // it resolved nothing
       ROS_WARN("coordinator: REOBSERVE: the look at %s failed: %s", look.subject.c_str(), result.reason.c_str());
-      return State::VerifyAndGround;
     }
-    view["objects_seen"] = observeThrough({settings_.look_view}, "");
     views_.push_back(view);
     return State::VerifyAndGround;
   }

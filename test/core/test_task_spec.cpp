@@ -33,6 +33,12 @@ TEST(TaskSpec, KitchenSpecLoadsFromYaml) {
   EXPECT_EQ(spec.region_order.front(), "D1");
 }
 
+TEST(TaskSpec, AnInstanceIdNamesItsRole) {
+  EXPECT_EQ(roleOfInstance(instanceId("cup", 2, 2)), "cup");
+  EXPECT_EQ(roleOfInstance(instanceId("stirrer", 1, 1)), "stirrer");
+  EXPECT_EQ(roleOfInstance("drink_cup#10"), "drink_cup");
+}
+
 TEST(TaskSpec, JsonAndYamlGiveTheSameSpec) {
   const TaskSpec from_yaml = loadTaskSpec(std::string(GRAB_TAMP_CONFIG_DIR) + "/specs/kitchen.yaml", configuredPredicates());
   const std::string path = ::testing::TempDir() + "kitchen_spec.json";

@@ -35,13 +35,16 @@ std::optional<Look> objectLook(const core::ObservedGraph& graph, const RoleState
   return std::nullopt;
 }
 
+// Where an object stands: its region, or, in none, the object itself.
+std::string placeOf(const core::ObjectEvidence& object) { return object.region.empty() ? object.id : object.region; }
+
 // The centre of the role's candidates that stand where the first of them not yet looked over stands.
 std::optional<Look> placeLook(const core::ObservedGraph& graph, const RoleState& role, const std::vector<Look>& taken,
                               const LookSettings& settings) {
   for (const auto& id : role.candidates) {
     const core::ObjectEvidence* first = graph.findObject(id);
     if (!first) continue;
-    const std::string place = first->region.empty() ? first->id : first->region;
+    const std::string place = placeOf(*first);
     if (lookedAt(taken, place)) continue;
     Look look;
     look.kind = Look::Kind::Place;
@@ -51,7 +54,7 @@ std::optional<Look> placeLook(const core::ObservedGraph& graph, const RoleState&
     int count = 0;
     for (const auto& other_id : role.candidates) {
       const core::ObjectEvidence* other = graph.findObject(other_id);
-      if (!other || (other->region.empty() ? other->id : other->region) != place) continue;
+      if (!other || placeOf(*other) != place) continue;
       for (int i = 0; i < 3; ++i) look.target[i] += other->position[i];
       ++count;
     }

@@ -34,6 +34,8 @@ std::string instanceId(const std::string& role, int index, int cardinality) {
   return cardinality == 1 ? role : role + "#" + std::to_string(index);
 }
 
+std::string roleOfInstance(const std::string& instance) { return instance.substr(0, instance.rfind('#')); }
+
 namespace {
 
 class SpecParser {

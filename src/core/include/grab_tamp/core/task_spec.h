@@ -78,5 +78,7 @@ TaskSpec loadTaskSpec(const std::string& path, const PredicateRegistry& predicat
 Json taskSpecToJson(const TaskSpec& spec);
 
 std::string instanceId(const std::string& role, int index, int cardinality);
+// The role an instance id names: cup#2 -> cup, stirrer -> stirrer.
+std::string roleOfInstance(const std::string& instance);
 
 }  // namespace grab_tamp::core
