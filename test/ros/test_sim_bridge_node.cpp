@@ -9,6 +9,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <functional>
+
 #include <grab_tamp/FollowJointTrajectoryAction.h>
 #include <grab_tamp/GoalStatus.h>
 #include <grab_tamp/CloseRegion.h>
@@ -21,9 +23,36 @@ namespace {
 
 using namespace grab_tamp;
 
+// The first message on a topic. Waits are in wall time: with real_time_factor 0
+// the sim clock can pass any sim-time timeout before a subscription connects.
+template <typename Msg>
+class FirstMessage {
+ public:
+  explicit FirstMessage(const std::string& topic)
+      : subscriber_(ros::NodeHandle().subscribe<Msg>(topic, 1, [this](const typename Msg::ConstPtr& message) {
+          if (!message_) message_ = message;
+        })) {}
+  const typename Msg::ConstPtr& message() const { return message_; }
+
+ private:
+  typename Msg::ConstPtr message_;
+  ros::Subscriber subscriber_;
+};
+
+bool spinUntil(const std::function<bool()>& done, double wall_seconds = 30.0) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_seconds);
+  while (!done() && ros::ok() && ros::WallTime::now() < deadline) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  return done();
+}
+
 template <typename Msg>
 typename Msg::ConstPtr waitFor(const std::string& topic) {
-  return ros::topic::waitForMessage<Msg>(topic, ros::Duration(30.0));
+  const FirstMessage<Msg> first(topic);
+  spinUntil([&] { return first.message() != nullptr; });
+  return first.message();
 }
 
 double jointPosition(const sensor_msgs::JointState& state, const std::string& joint) {
@@ -39,9 +68,12 @@ TEST(SimBridge, PublishesSimTimeJointsAndThreeCameraStreams) {
   ASSERT_TRUE(state);
   EXPECT_EQ(state->name.size(), 14U);
   for (const std::string view : {"front", "left", "right"}) {
-    const auto rgb = waitFor<sensor_msgs::Image>("/camera/" + view + "/rgb/image_raw");
-    const auto depth = waitFor<sensor_msgs::Image>("/camera/" + view + "/depth/image_raw");
-    const auto info = waitFor<sensor_msgs::CameraInfo>("/camera/" + view + "/camera_info");
+    const FirstMessage<sensor_msgs::Image> rgb_message("/camera/" + view + "/rgb/image_raw");
+    const FirstMessage<sensor_msgs::Image> depth_message("/camera/" + view + "/depth/image_raw");
+    const FirstMessage<sensor_msgs::CameraInfo> info_message("/camera/" + view + "/camera_info");
+    spinUntil([&] { return rgb_message.message() && depth_message.message() && info_message.message(); });
+    const auto &rgb = rgb_message.message(), &depth = depth_message.message();
+    const auto& info = info_message.message();
     ASSERT_TRUE(rgb && depth && info) << view;
     EXPECT_EQ(rgb->encoding, "rgb8");
     EXPECT_EQ(depth->encoding, "32FC1");
@@ -97,7 +129,7 @@ TEST(SimBridge, ARegionClosesAgain) {
 
 TEST(SimBridge, TheArmFollowsATrajectory) {
   actionlib::SimpleActionClient<FollowJointTrajectoryAction> arm("/sim_bridge/arm", true);
-  ASSERT_TRUE(arm.waitForServer(ros::Duration(20.0)));
+  ASSERT_TRUE(spinUntil([&] { return arm.isServerConnected(); }));
   FollowJointTrajectoryGoal goal;
   goal.trajectory.joint_names = {"arm_4"};
   trajectory_msgs::JointTrajectoryPoint point;
