@@ -108,6 +108,10 @@ class Replay:
         subprocess.run(["import", "-window", "root", "-depth", "8", path], env=self.x_env, check=True, timeout=30)
         return read_ppm(path)
 
+    def rviz_died(self):
+        with open(self.log.name) as log:
+            return any("[rviz-" in line and "process has died" in line for line in log)
+
     def stop(self):
         os.killpg(self.process.pid, signal.SIGINT)
         try:
@@ -115,6 +119,28 @@ class Replay:
         except subprocess.TimeoutExpired:
             os.killpg(self.process.pid, signal.SIGKILL)
         self.log.close()
+
+
+def start_replay(workdir, marker_topics, attempts=2):
+    """A replay whose rviz subscribed to the markers. rviz 1.14 with OGRE 1.12 on
+    Mesa's llvmpipe now and then aborts while it creates its GL context
+    ("corrupted size vs. prev_size", before any display is loaded); that start is
+    tried again, once, and said so."""
+    for attempt in range(1, attempts + 1):
+        replay = Replay(workdir)
+        try:
+            wait_for(lambda: replay.rviz_died() or
+                     (replay.subscribed("/rviz", marker_topics) and replay.node_up("/trial_player")), 120,
+                     "rviz to subscribe to the markers")
+        except AssertionError:
+            replay.stop()
+            raise
+        if not replay.rviz_died():
+            return replay
+        replay.stop()
+        os.rename(replay.log.name, "%s.%d" % (replay.log.name, attempt))
+        rospy.logwarn("rviz aborted at start-up (attempt %d of %d, log in %s)", attempt, attempts, workdir)
+    raise AssertionError("rviz aborted at start-up %d times (logs in %s)" % (attempts, workdir))
 
 
 class TrialRecord(unittest.TestCase):
@@ -169,11 +195,9 @@ class TrialRecord(unittest.TestCase):
 
     def test_the_replay_draws_the_markers_in_rviz(self):
         workdir = tempfile.mkdtemp(prefix="grab_tamp_replay_")
-        replay = Replay(workdir)
+        marker_topics = ["/sim_bridge/robot_markers", "/observed_graph/markers", "/grounding/markers", "/coordinator/markers"]
+        replay = start_replay(workdir, marker_topics)
         try:
-            marker_topics = ["/sim_bridge/robot_markers", "/observed_graph/markers", "/grounding/markers", "/coordinator/markers"]
-            wait_for(lambda: replay.subscribed("/rviz", marker_topics) and replay.node_up("/trial_player"), 120,
-                     "rviz to subscribe to the markers")
             time.sleep(3)  # rviz draws at 15 Hz
             before = view_of(replay.screenshot("before_playing"))
             replay.call("/trial_player/pause_playback", "data: false")
