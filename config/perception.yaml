@@ -46,9 +46,10 @@ sim_detector:                 # detections from the simulator's segmentation, de
   mask_jitter: 1              # masks are eroded or dilated by up to this many pixels
   false_positives_per_view: 0.05  # mean number of spurious detections per view
   false_positive_score_mean: 0.32
-  # drive recesses (2 mm) are far below the depth camera's resolution: the
-  # detector recognises tip type and size, as a fine-grained classifier would
-  tip_size_noise: 0.0001      # stddev of the recognised tip size
+  # drive recesses (2 mm), screw shanks and holes (4 mm) are far below the
+  # depth camera's resolution: the detector recognises a tip's type and size
+  # and a fastener's or hole's nominal size, as a fine-grained classifier would
+  size_recognition_noise: 0.0001  # stddev of a recognised tip or nominal size
   tip_type_confusion: 0.01    # probability of reporting another drive type
 
 yolo_world:                   # OpenCV DNN on an ONNX export (scripts/yolo_world_for_opencv.py)

@@ -19,7 +19,7 @@ predicates:
     min_height: 0.30
     max_height: 1.20
   GRASPABLE:          # unary: within the parallel gripper's stroke
-    min_grasp_width: 0.004
+    min_grasp_width: 0.001   # the fingers close to a 0 mm gap (scenes/robot/robot.xml); under 1 mm they hold nothing
     max_grasp_width: 0.085
   INSERTABLE_IN:      # binary: width + clearance <= opening of the container
     clearance: 0.01
@@ -31,7 +31,7 @@ predicates:
     max_distance: 1.0
   FITS_TOOL_HEAD:     # binary: same tip type, sizes within tolerance
     size_tolerance: 0.0005
-  FITS_IN:            # binary: hole - max_clearance <= shank width <= hole
+  FITS_IN:            # binary: hole - max_clearance <= shank <= hole (nominal sizes, as recognised)
     max_clearance: 0.001
   NEAR_WORKPIECE:     # binary: planar centre distance to the workpiece
     max_distance: 0.6

@@ -5,3 +5,4 @@ std_msgs/Header header
 string[] categories
 string[] tip_types        # drive type of a driver or screw head, "" if none
 float64[] tip_sizes       # metres, 0 if none
+float64[] nominal_sizes   # a screw's shank diameter, a hole's width: metres, 0 if none

@@ -18,3 +18,4 @@ grab_tamp/Measurement free_area
 string tip_type                      # driver tip, or fastener head drive
 grab_tamp/Measurement tip_size
 grab_tamp/Measurement grasp_width
+grab_tamp/Measurement nominal_size   # a screw's shank diameter, a hole's width, as recognised

@@ -140,6 +140,13 @@ target_link_libraries(test_motion grab_tamp_motion grab_tamp_sim ${GTEST_MAIN_LI
 target_compile_definitions(test_motion PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                            GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
+# Perception on the rendered scenes: what the fine-grained recognition reads.
+catkin_add_gtest(test_scene_recognition perception/test_scene_recognition.cpp)
+target_link_libraries(test_scene_recognition grab_tamp_perception grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_scene_recognition PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_scene_recognition PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+                           GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
 # Manipulation, the action primitives and the closer look in the simulated scenes, on perceived objects.
 foreach(name manipulation primitives look)
   catkin_add_gtest(test_${name} motion/test_${name}.cpp)

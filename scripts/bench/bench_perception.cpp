@@ -33,7 +33,7 @@ struct Options {
 
 // True sizes of an object, by shape; absent where the shape has no such quantity.
 struct Truth {
-  std::optional<double> length, width, height, opening, inner_depth;
+  std::optional<double> length, width, height, opening, inner_depth, nominal_size;
 };
 
 Truth truthOf(const sim::ObjectSpec& o) {
@@ -55,6 +55,7 @@ Truth truthOf(const sim::ObjectSpec& o) {
   } else if (o.shape == "disc") {
     t = {2 * s("radius"), 2 * s("radius"), s("thickness"), {}, {}};
   }
+  if (sim::nominalSize(o) > 0) t.nominal_size = sim::nominalSize(o);
   return t;
 }
 
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
         const std::pair<std::string, std::pair<std::optional<double>, core::MaybeQuantity>> measured[] = {
             {"length (" + shape + ")", {t.length, e.extents.length}}, {"width (" + shape + ")", {t.width, e.extents.width}},
             {"height (" + shape + ")", {t.height, e.extents.height}}, {"opening", {t.opening, e.cavity.opening}},
-            {"inner depth", {t.inner_depth, e.cavity.inner_depth}}};
+            {"inner depth", {t.inner_depth, e.cavity.inner_depth}}, {"nominal size", {t.nominal_size, e.nominal_size}}};
         for (const auto& [quantity, truth_and_measured] : measured) {
           scores.add(domain, quantity, band, truth_and_measured.first, truth_and_measured.second);
           every.add(truth_and_measured.first, truth_and_measured.second);

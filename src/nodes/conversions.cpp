@@ -51,6 +51,7 @@ Json evidenceToJson(const grab_tamp::ObjectEvidence& e) {
                        {"free_area", measurementToJson(e.free_area)}};
   object["tip"] = {{"type", e.tip_type}, {"size", measurementToJson(e.tip_size)}};
   object["grasp_width"] = measurementToJson(e.grasp_width);
+  object["nominal_size"] = measurementToJson(e.nominal_size);
   return object;
 }
 
@@ -83,6 +84,7 @@ grab_tamp::ObjectEvidence evidenceToMsg(const core::ObjectEvidence& e) {
   msg.tip_type = e.tip.type;
   msg.tip_size = measurementToMsg(e.tip.size);
   msg.grasp_width = measurementToMsg(e.grasp_width);
+  msg.nominal_size = measurementToMsg(e.nominal_size);
   return msg;
 }
 

@@ -160,10 +160,11 @@ class PerceptionNode {
     if (settings_.needs_segmentation) {
       frame.instances = imageOf(*streams.segmentation, "32SC1", CV_32SC1, view + " segmentation image");
       const InstanceLabels& labels = *streams.labels;
-      if (labels.tip_types.size() != labels.categories.size() || labels.tip_sizes.size() != labels.categories.size())
+      const size_t count = labels.categories.size();
+      if (labels.tip_types.size() != count || labels.tip_sizes.size() != count || labels.nominal_sizes.size() != count)
         throw perception::PerceptionError("/camera/instance_labels: its arrays differ in length");
-      for (size_t i = 0; i < labels.categories.size(); ++i)
-        frame.instance_info.push_back({labels.categories[i], labels.tip_types[i], labels.tip_sizes[i]});
+      for (size_t i = 0; i < count; ++i)
+        frame.instance_info.push_back({labels.categories[i], labels.tip_types[i], labels.tip_sizes[i], labels.nominal_sizes[i]});
     }
     perception::validateFrame(frame);
     return frame;

@@ -273,6 +273,7 @@ class SimBridge {
       labels.categories.push_back(instance.category);
       labels.tip_types.push_back(instance.tip_type);
       labels.tip_sizes.push_back(instance.tip_size);
+      labels.nominal_sizes.push_back(instance.nominal_size);
     }
     instance_labels_.publish(labels);
   }

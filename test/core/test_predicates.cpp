@@ -75,8 +75,8 @@ TEST(Predicates, PlanarSupportAreaAndHeightWindow) {
 TEST(Predicates, GraspableWithinTheGripperStroke) {
   EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver").graspWidth(0.085)}), Truth::Satisfied);
   EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver").graspWidth(0.0851)}), Truth::Violated);
-  EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver").graspWidth(0.004)}), Truth::Satisfied);
-  EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver").graspWidth(0.0039)}), Truth::Violated);
+  EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver").graspWidth(0.001)}), Truth::Satisfied);
+  EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver").graspWidth(0.0009)}), Truth::Violated);
   EXPECT_EQ(truthOf("GRASPABLE", {Evidence("d", "driver")}), Truth::Unknown);
 }
 
@@ -119,11 +119,14 @@ TEST(Predicates, FitsToolHeadNeedsTypeAndSize) {
 }
 
 TEST(Predicates, FitsInAllowsLittlePlay) {
-  const ObjectEvidence hole = Evidence("w", "workpiece").cavity(0.005, 0.02);
-  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").extents(0.03, 0.005), hole}), Truth::Satisfied);
-  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").extents(0.03, 0.004), hole}), Truth::Satisfied);
-  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").extents(0.03, 0.0039), hole}), Truth::Violated);
-  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").extents(0.03, 0.0051), hole}), Truth::Violated);
+  const ObjectEvidence hole = Evidence("w", "workpiece").nominalSize(0.005);
+  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").nominalSize(0.005), hole}), Truth::Satisfied);
+  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").nominalSize(0.004), hole}), Truth::Satisfied);
+  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").nominalSize(0.0039), hole}), Truth::Violated);
+  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").nominalSize(0.0051), hole}), Truth::Violated);
+  // A depth camera's box around the screw and a cavity in the block are no evidence for them.
+  EXPECT_EQ(truthOf("FITS_IN", {Evidence("s", "screw").extents(0.03, 0.005), Evidence("w", "workpiece").cavity(0.005, 0.02)}),
+            Truth::Unknown);
 }
 
 TEST(Predicates, FitsSetOnCountsEachObjectOnceAgainstTheFreeArea) {

@@ -52,6 +52,10 @@ class Evidence {
     e_.grasp_width = exact(width);
     return *this;
   }
+  Evidence& nominalSize(double size) {
+    e_.nominal_size = exact(size);
+    return *this;
+  }
   Evidence& at(double x, double y, double z = 0.0) {
     e_.position = {x, y, z};
     return *this;

@@ -20,7 +20,7 @@ inline perception::SensorFrame sensorFrame(const sim::SimWorld& world, const std
   frame.depth = cv::Mat(k.height, k.width, CV_32FC1, const_cast<float*>(images.depth.data())).clone();
   frame.instances = cv::Mat(k.height, k.width, CV_32SC1, world.instanceImage(images).data()).clone();
   for (const auto& instance : world.instanceLabels())
-    frame.instance_info.push_back({instance.category, instance.tip_type, instance.tip_size});
+    frame.instance_info.push_back({instance.category, instance.tip_type, instance.tip_size, instance.nominal_size});
   return frame;
 }
 

@@ -58,6 +58,7 @@ void refineEvidence(ObjectEvidence& known, const ObjectEvidence& observation) {
   if (!observation.tip.type.empty()) known.tip.type = observation.tip.type;
   known.tip.size = fuse(known.tip.size, observation.tip.size);
   known.grasp_width = fuse(known.grasp_width, observation.grasp_width);
+  known.nominal_size = fuse(known.nominal_size, observation.nominal_size);
 }
 
 }  // namespace grab_tamp::core

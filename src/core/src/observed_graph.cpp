@@ -118,7 +118,7 @@ void readGroup(const FieldReader& parent, const std::string& key, const std::vec
 ObjectEvidence readEvidence(const FieldReader& reader) {
   ObjectEvidence evidence;
   reader.rejectUnknownKeys({"id", "label", "score", "region", "views", "position", "yaw", "extents", "cavity",
-                            "support", "tip", "grasp_width"});
+                            "support", "tip", "grasp_width", "nominal_size"});
   evidence.id = reader.requiredString("id");
   evidence.label = reader.requiredString("label");
   evidence.score = reader.optionalNumber("score", 1.0);
@@ -150,6 +150,7 @@ ObjectEvidence readEvidence(const FieldReader& reader) {
     evidence.tip = {group.optionalString("type", ""), readQuantity(group, "size")};
   });
   evidence.grasp_width = readQuantity(reader, "grasp_width");
+  evidence.nominal_size = readQuantity(reader, "nominal_size");
   return evidence;
 }
 
@@ -176,6 +177,7 @@ Json evidenceToJson(const ObjectEvidence& e) {
   if (!support.empty()) object["support"] = support;
   if (!tip.empty()) object["tip"] = tip;
   putQuantity(object, "grasp_width", e.grasp_width);
+  putQuantity(object, "nominal_size", e.nominal_size);
   return object;
 }
 

@@ -234,11 +234,11 @@ std::vector<PredicateDefinition> makeBuiltins() {
   list.push_back({"FITS_IN", A::Binary, "the first object's shank fits the second's hole with little play",
                   {"max_clearance"},
                   [](const EvidenceList& o, const Params& p, double z) {
-                    const MaybeQuantity& hole = o[1]->cavity.opening;
+                    const MaybeQuantity &shank = o[0]->nominal_size, &hole = o[1]->nominal_size;
                     const MaybeQuantity loosest = hole ? MaybeQuantity(plus(hole, -p.at("max_clearance"))) : std::nullopt;
                     return Conditions(z)
-                        .atMost("shank width vs hole", o[0]->extents.width, hole, "m")
-                        .atLeast("shank width vs hole - max clearance", o[0]->extents.width, loosest, "m")
+                        .atMost("shank size vs hole size", shank, hole, "m")
+                        .atLeast("shank size vs hole size - max clearance", shank, loosest, "m")
                         .result();
                   }});
   list.push_back({"NEAR_WORKPIECE", A::Binary, "the first object is within working distance of the second",

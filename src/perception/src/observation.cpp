@@ -58,7 +58,8 @@ core::ObjectEvidence evidenceOf(const MergedObject& merged, const ObjectGeometry
   evidence.support = geometry.support;
   evidence.grasp_width = geometry.grasp_width;
   evidence.tip.type = merged.best.tip_type;
-  if (merged.best.tip_size) evidence.tip.size = core::Quantity{*merged.best.tip_size, merged.best.tip_size_stddev.value_or(0)};
+  evidence.tip.size = merged.best.tip_size;
+  evidence.nominal_size = merged.best.nominal_size;
   return evidence;
 }
 

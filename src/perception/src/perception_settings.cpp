@@ -79,7 +79,7 @@ void readSimDetector(const FieldReader& r, SimDetectorSettings& s) {
   s.mask_jitter = integerInRange(r, "mask_jitter", 0, 20);
   s.false_positives_per_view = numberInRange(r, "false_positives_per_view", 0, 100);
   s.false_positive_score_mean = numberInRange(r, "false_positive_score_mean", 0, 1);
-  s.tip_size_noise = numberInRange(r, "tip_size_noise", 0, 0.1);
+  s.size_recognition_noise = numberInRange(r, "size_recognition_noise", 0, 0.1);
   s.tip_type_confusion = numberInRange(r, "tip_type_confusion", 0, 1);
 }
 
@@ -125,7 +125,7 @@ PerceptionSettings PerceptionSettings::fromDocument(const core::Json& document, 
   });
   readSection(root, "sim_detector",
               {"recall", "recall_per_category", "confusion", "score_mean", "score_stddev", "score_min", "mask_jitter",
-               "false_positives_per_view", "false_positive_score_mean", "tip_size_noise", "tip_type_confusion"},
+               "false_positives_per_view", "false_positive_score_mean", "size_recognition_noise", "tip_type_confusion"},
               [&](const FieldReader& r) { readSimDetector(r, s.sim); });
   readSection(root, "yolo_world",
               {"model", "classes", "input_size", "score_threshold", "nms_threshold"},

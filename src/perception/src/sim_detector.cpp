@@ -67,6 +67,7 @@ std::optional<Detection> SimDetector::detectInstance(const SensorFrame& frame, i
   if (cv::countNonZero(detection.mask) < settings_.min_mask_pixels) return std::nullopt;
   detection.score = score(settings_.sim.score_mean, settings_.sim.score_min) * (label == info.category ? 1.0 : kIndirectMatchScore);
   recogniseTip(info, detection);
+  detection.nominal_size = recognisedSize(info.nominal_size);
   return detection;
 }
 
@@ -110,11 +111,13 @@ void SimDetector::recogniseTip(const InstanceInfo& info, Detection& detection) {
       if (type != info.tip_type) others.push_back(type);
     detection.tip_type = others[std::uniform_int_distribution<size_t>(0, others.size() - 1)(rng_)];
   }
-  if (info.tip_size > 0) {
-    std::normal_distribution<double> noise(0.0, settings_.sim.tip_size_noise);
-    detection.tip_size = info.tip_size + noise(rng_);
-    detection.tip_size_stddev = settings_.sim.tip_size_noise;
-  }
+  detection.tip_size = recognisedSize(info.tip_size);
+}
+
+core::MaybeQuantity SimDetector::recognisedSize(double size) {
+  if (size <= 0) return std::nullopt;
+  std::normal_distribution<double> noise(0.0, settings_.sim.size_recognition_noise);
+  return core::Quantity{size + noise(rng_), settings_.sim.size_recognition_noise};
 }
 
 // A box somewhere in the image with a queried label and a low score; its

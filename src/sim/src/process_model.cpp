@@ -134,7 +134,7 @@ void ProcessModel::fasten(const SimWorld& world, const ObjectSpec& driver) {
       const mjtNum hole_local[3] = {0, 0, workpiece.size.at("height")};
       mjtNum hole[3];
       ObjectFrames::point(world, workpiece.id, hole_local, hole);
-      const double shank = 2 * screw.size.at("shank_radius"), hole_width = workpiece.size.at("hole");
+      const double shank = nominalSize(screw), hole_width = nominalSize(workpiece);
       const bool snug = shank <= hole_width && shank >= hole_width - settings_.hole_max_clearance;
       const bool in_hole = planarDistance(head, hole) <= settings_.hole_tolerance && snug &&
                            head[2] >= hole[2] - 0.005 && head[2] <= hole[2] + screw.size.at("length");

@@ -373,6 +373,12 @@ ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& dom
   return scene;
 }
 
+double nominalSize(const ObjectSpec& object) {
+  if (object.shape == "screw") return 2 * object.size.at("shank_radius");
+  if (object.shape == "workpiece") return object.size.at("hole");
+  return 0.0;
+}
+
 std::string graspWeldName(const std::string& object) { return "grasp/" + object; }
 
 std::string objectOfGeom(const mjModel* model, int geom) {

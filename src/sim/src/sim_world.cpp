@@ -251,7 +251,7 @@ Pose SimWorld::opticalFrame(const std::string& camera) const {
 void SimWorld::labelInstances() {
   for (const auto& object : variant_.objects) {
     const auto tip = object.size.find("tip_size");
-    instance_labels_.push_back({object.category, object.tip, tip == object.size.end() ? 0.0 : tip->second});
+    instance_labels_.push_back({object.category, object.tip, tip == object.size.end() ? 0.0 : tip->second, nominalSize(object)});
   }
   for (int geom = 0; geom < model()->ngeom; ++geom) {
     const std::string object = objectOfGeom(model(), geom);
@@ -261,7 +261,7 @@ void SimWorld::labelInstances() {
   for (const auto& region : domain_.regions) {
     if (region.fixture_category.empty()) continue;
     const int instance = static_cast<int>(instance_labels_.size());
-    instance_labels_.push_back({region.fixture_category, "", 0.0});
+    instance_labels_.push_back({region.fixture_category, "", 0.0, 0.0});
     for (int geom = 0; geom < model()->ngeom; ++geom) {
       const char* name = mj_id2name(model(), mjOBJ_GEOM, geom);
       if (name && std::string(name).rfind(region.fixture_geoms, 0) == 0) object_of_geom_[geom] = instance;

@@ -64,6 +64,9 @@ struct ObjectEvidence {
   SupportTop support;
   Tip tip;
   MaybeQuantity grasp_width;  // narrowest width across a graspable part
+  // The size a fastener or its seat is made to (a screw's shank diameter, a
+  // hole's width), read by fine-grained recognition: depth cannot resolve it.
+  MaybeQuantity nominal_size;
 };
 
 // Merges a newer observation of the same object into `known`.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "grab_tamp/core/evidence.h"
 #include "grab_tamp/perception/perception_settings.h"
 #include "grab_tamp/perception/sensor_frame.h"
 
@@ -19,11 +20,12 @@ struct Detection {
   double score = 0;
   cv::Rect box;       // within the image
   cv::Mat mask;       // CV_8UC1 of the box's size, non-zero on the object
-  // Fine-grained recognition of a drive (driver tip or screw head); empty
-  // when the detector does not recognise one.
+  // Fine-grained recognition, empty when the detector does not recognise it:
+  // a drive (driver tip or screw head), and the size a fastener or its seat
+  // is made to (a screw's shank, a hole), far below the depth's resolution.
   std::string tip_type;
-  std::optional<double> tip_size;
-  std::optional<double> tip_size_stddev;
+  core::MaybeQuantity tip_size;
+  core::MaybeQuantity nominal_size;
 };
 
 class Detector {

@@ -46,7 +46,7 @@ struct SimDetectorSettings {
   int mask_jitter = 1;
   double false_positives_per_view = 0.05;
   double false_positive_score_mean = 0.32;
-  double tip_size_noise = 0.0001;
+  double size_recognition_noise = 0.0001;
   double tip_type_confusion = 0.01;
 };
 

@@ -22,6 +22,7 @@ struct InstanceInfo {
   std::string category;
   std::string tip_type;  // drive type of a driver or screw head, "" if none
   double tip_size = 0;   // metres, 0 if none
+  double nominal_size = 0;  // a screw's shank or a hole, metres; 0 if none
 };
 
 struct SensorFrame {

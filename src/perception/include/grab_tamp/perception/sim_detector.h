@@ -21,6 +21,8 @@ class SimDetector : public Detector {
   double score(double mean, double floor);
   cv::Mat raggedMask(const cv::Mat& mask);
   void recogniseTip(const InstanceInfo& info, Detection& detection);
+  // `size` with the recognition's noise; none for a size of 0 (nothing to recognise).
+  core::MaybeQuantity recognisedSize(double size);
   std::optional<Detection> falsePositive(const SensorFrame& frame, const std::vector<std::string>& vocabulary);
 
   PerceptionSettings settings_;

@@ -87,6 +87,10 @@ struct ComposedScene {
 // bounds) and compiles robot + fixtures + objects. Throws SimError.
 ComposedScene composeScene(const std::string& scenes_dir, const SceneDomain& domain, const Variant& variant, unsigned seed);
 
+// The size an object is made to fit by, as a fine-grained classifier reads it:
+// a screw's shank diameter, a workpiece's hole; 0 for the other shapes.
+double nominalSize(const ObjectSpec& object);
+
 // The robot body that holds grasped objects, and each movable object's weld to it.
 inline const char* const kHandBody = "wrist_yaw";
 std::string graspWeldName(const std::string& object);

@@ -25,6 +25,7 @@ struct InstanceLabel {
   std::string category;
   std::string tip_type;  // a driver's or screw's drive, "" for none
   double tip_size = 0;   // metres, 0 for none
+  double nominal_size = 0;  // see nominalSize(), 0 for none
 };
 
 class SimWorld {

@@ -1,0 +1,52 @@
+// Perception on the rendered Workshop: what depth cannot resolve (a screw's
+// 4 mm shank, a hole) is recognised, and decides FITS_IN either way.
+#include <gtest/gtest.h>
+
+#include "core/test_support.h"
+#include "grab_tamp/perception/observation.h"
+#include "grab_tamp/sim/sim_world.h"
+#include "perception/sim_sensor_frames.h"
+
+namespace grab_tamp::perception {
+namespace {
+
+// Every object of the variant, each region opened, as the three scene views see it.
+std::map<std::string, core::ObjectEvidence> observedByLabel(const std::string& variant) {
+  // At twice the scene cameras' resolution, as a closer look sees a 4 mm screw.
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "workshop", variant, 0, 1280, 960);
+  for (const auto& region : world.domain().regions) world.openRegion(region.id);
+  const auto settings = PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  ObservationPipeline pipeline(settings, makeDetector(settings, 0));
+  std::mt19937 noise(0);
+  std::map<std::string, core::ObjectEvidence> by_label;
+  for (auto& object : pipeline.observe(test::sensorFrames(world, 0.001, noise), {"screw", "workpiece"}))
+    by_label[object.label] = object;
+  return by_label;
+}
+
+core::Truth fitsIn(const core::ObjectEvidence& screw, const core::ObjectEvidence& workpiece) {
+  const auto& registry = grab_tamp::test::configuredPredicates();
+  return registry.evaluate(*registry.find("FITS_IN"), {&screw, &workpiece}, registry.thresholds("FITS_IN", {})).truth;
+}
+
+// Within 3 sigma of the size the part is made to.
+void expectNominal(const core::ObjectEvidence& object, double truth) {
+  ASSERT_TRUE(object.nominal_size) << object.label;
+  EXPECT_NEAR(object.nominal_size->value, truth, 3 * object.nominal_size->stddev) << object.label;
+}
+
+TEST(SceneRecognition, AScrewAndAHoleHaveTheirNominalSizesAndATooThinScrewFailsFitsIn) {
+  auto fitting = observedByLabel("w04_hammer_distractor");  // a 4 mm shank for the 4.5 mm hole
+  ASSERT_TRUE(fitting.count("screw") && fitting.count("workpiece"));
+  expectNominal(fitting["screw"], 0.004);
+  expectNominal(fitting["workpiece"], 0.0045);
+  // One observation's recognition noise leaves the 0.5 mm margins satisfied or too close to call, never violated.
+  EXPECT_NE(fitsIn(fitting["screw"], fitting["workpiece"]), core::Truth::Violated);
+  auto thin = observedByLabel("w10_no_screw");  // its only screw, 2.8 mm, is too thin for the hole
+  ASSERT_TRUE(thin.count("screw") && thin.count("workpiece"));
+  expectNominal(thin["screw"], 0.0028);
+  EXPECT_EQ(fitsIn(thin["screw"], thin["workpiece"]), core::Truth::Violated);
+}
+
+}  // namespace
+}  // namespace grab_tamp::perception
