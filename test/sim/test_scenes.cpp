@@ -87,6 +87,23 @@ TEST_P(EveryVariant, SettlesStablyWithEveryObjectUpright) {
   }
 }
 
+// Once settled, nothing moves by itself while a trial goes on (a lying
+// cylinder's jittering contact once walked a driver off the bench in a minute).
+TEST_P(EveryVariant, NothingCreepsOnceSettled) {
+  SimWorld world(kScenes, GetParam().domain, GetParam().variant, 0);
+  std::vector<std::array<double, 3>> settled;
+  for (const auto& object : world.variant().objects) {
+    const double* at = world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, object.id);
+    settled.push_back({at[0], at[1], at[2]});
+  }
+  world.step(20.0);
+  for (size_t i = 0; i < settled.size(); ++i) {
+    const double* at = world.data()->xpos + 3 * requireId(world.model(), mjOBJ_BODY, world.variant().objects[i].id);
+    const double moved = std::hypot(at[0] - settled[i][0], at[1] - settled[i][1], at[2] - settled[i][2]);
+    EXPECT_LT(moved, 0.005) << world.variant().objects[i].id << " moved by itself";
+  }
+}
+
 TEST_P(EveryVariant, ShowsWhatIsOpenAndHidesWhatIsClosedUntilInspected) {
   SimWorld world(kScenes, GetParam().domain, GetParam().variant, 7);
   std::set<std::string> hidden_regions;

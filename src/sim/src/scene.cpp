@@ -81,8 +81,20 @@ class ShapeWriter {
              "\" euler=\"0 0 " + fmt(yaw) + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
   }
   void cylinder(double radius, double half_height, double x, double y, double z, const std::string& euler = "0 0 0") {
-    text_ += "<geom name=\"" + name() + "\" type=\"cylinder\" size=\"" + vec({radius, half_height}) + "\" pos=\"" +
-             vec({x, y, z}) + "\" euler=\"" + euler + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
+    round("cylinder", radius, half_height, x, y, z, euler);
+  }
+
+  // `half_length` of the straight part, between the two hemispherical ends.
+  void capsule(double radius, double half_length, double x, double y, double z, const std::string& euler) {
+    round("capsule", radius, half_length, x, y, z, euler);
+  }
+
+  // With rolling and torsional friction (condim 6), as real parts have: an
+  // ideal round part lying on a flat floor rolls on for ever.
+  void round(const char* type, double radius, double half_length, double x, double y, double z, const std::string& euler) {
+    text_ += "<geom name=\"" + name() + "\" type=\"" + type + "\" size=\"" + vec({radius, half_length}) + "\" pos=\"" +
+             vec({x, y, z}) + "\" euler=\"" + euler + "\" condim=\"6\" friction=\"1 0.005 0.001\"" + kGroup + " rgba=\"" +
+             rgba_ + "\"/>";
   }
 
   // Thin cylinders sink into boxes under MuJoCo's convex collision, so a flat
@@ -123,12 +135,14 @@ class ShapeWriter {
     box(0.05, width / 2, 0.25, -length / 2 + 0.05, 0, height + 0.25);  // the backrest, at -x
   }
 
-  // Lying along +x: handle, shaft, and the tip at the far end.
+  // Lying along +x: handle, shaft, and the tip at the far end. Capsules, as
+  // handles are rounded: a lying cylinder's single convex contact jitters and
+  // the driver creeps across (and off) a bench over a minute of simulation.
   void driver() {
     const double length = s("length"), handle = s("handle_radius"), shaft = s("shaft_radius");
     const double handle_length = 0.45 * length, shaft_length = length - handle_length;
-    cylinder(handle, handle_length / 2, handle_length / 2, 0, handle, "0 1.5708 0");
-    cylinder(shaft, shaft_length / 2, handle_length + shaft_length / 2, 0, handle, "0 1.5708 0");
+    capsule(handle, handle_length / 2 - handle, handle_length / 2, 0, handle, "0 1.5708 0");
+    capsule(shaft, shaft_length / 2 - shaft, handle_length + shaft_length / 2, 0, handle, "0 1.5708 0");
   }
 
   // Standing: the shank below, the head (with its recess type in `tip`) on top.
