@@ -68,6 +68,21 @@ TEST(Pddl, NamesAreCaseInsensitiveAndCommentsIgnored) {
   EXPECT_EQ(domain.findAction("flip")->del[0].args[0], "?x");
 }
 
+// Two things IPC domains contain and Fast Downward accepts.
+TEST(Pddl, AVariableMayFollowANameDirectlyAndADeclarationMayRepeatAVariable) {
+  const Domain domain =
+      parseDomain(tinyWith("(:predicates (at ?p - place) (visited ?r - room))",
+                           "(:predicates (at?p - place) (visited ?r - room) (linked ?r ?r - room))"),
+                  "d.pddl");
+  ASSERT_NE(domain.findPredicate("at"), nullptr);
+  EXPECT_EQ(domain.findPredicate("at")->parameters.size(), 1U);
+  ASSERT_NE(domain.findPredicate("linked"), nullptr);
+  EXPECT_EQ(domain.findPredicate("linked")->parameters.size(), 2U);
+  EXPECT_EQ(domain.findPredicate("linked")->parameters[1].type, "room");
+  const Domain joined = parseDomain(tinyWith(":precondition (at ?from)", ":precondition (at?from)"), "d.pddl");
+  EXPECT_EQ(joined.findAction("go")->precondition[0].args, std::vector<std::string>{"?from"});
+}
+
 TEST(Pddl, NegativePreconditionsAndEqualityNeedTheirRequirements) {
   const Domain domain = loadDomain(pddlPath("blocksworld-domain"));
   const ActionSchema& stack = *domain.findAction("stack");
@@ -156,6 +171,8 @@ TEST(Pddl, UnbalancedParenthesesAreReported) {
   EXPECT_NE(domainError("(define (domain d)\n  (:predicates (p)").find("d.pddl:2:3: '(' is never closed"), std::string::npos);
   EXPECT_NE(domainError("(define (domain d)))").find("d.pddl:1:20: unexpected ')'"), std::string::npos);
   EXPECT_NE(domainError("(domain d)").find("expected exactly one (define (domain NAME) ...)"), std::string::npos);
+  // Nesting a hostile file deep enough to overflow a recursive reader's stack is refused before that.
+  EXPECT_NE(domainError(std::string(100000, '(')).find("d.pddl:1:1001: lists nested more than 1000 deep"), std::string::npos);
 }
 
 TEST(Pddl, MissingFileIsNamed) {

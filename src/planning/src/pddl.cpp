@@ -252,8 +252,9 @@ class DomainParser : ParserBase {
         problems_.add(item.pos, "expected a predicate (name ?x - type ...)");
         continue;
       }
+      // Only the parameters' number and types count: a name may repeat, as in
+      // (in ?obj ?obj), which IPC domains contain and Fast Downward accepts.
       PredicateSchema predicate{item.head(), readTypedList(item.items, 1, "parameters"), item.pos};
-      rejectDuplicates(predicate.parameters, "parameter");
       if (domain_.findPredicate(predicate.name)) problems_.add(item.pos, "duplicate predicate '" + predicate.name + "'");
       domain_.predicates.push_back(predicate);
     }

@@ -7,6 +7,9 @@
 namespace grab_tamp::planning {
 namespace {
 
+// Deeper than any real domain or problem; the reader recurses once per level.
+constexpr int kMaxNesting = 1000;
+
 std::string where(const std::string& source, SourcePos pos) {
   return source + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column);
 }
@@ -33,22 +36,25 @@ class Reader {
       return expression;
     }
     expression.is_list = true;
+    if (++depth_ > kMaxNesting) fail(expression.pos, "lists nested more than " + std::to_string(kMaxNesting) + " deep");
     advance();
     while (true) {
       if (!skipBlank()) fail(expression.pos, "'(' is never closed");
       if (peek() == ')') {
         advance();
+        --depth_;
         return expression;
       }
       expression.items.push_back(readOne());
     }
   }
 
+  // A '?' starts a variable, also straight after a name: "(aircraft?a)".
   std::string readAtom() {
     std::string atom;
     while (index_ < text_.size()) {
       const char c = peek();
-      if (std::isspace(static_cast<unsigned char>(c)) || c == '(' || c == ')' || c == ';') break;
+      if (std::isspace(static_cast<unsigned char>(c)) || c == '(' || c == ')' || c == ';' || (c == '?' && !atom.empty())) break;
       atom += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       advance();
     }
@@ -87,6 +93,7 @@ class Reader {
   const std::string& text_;
   const std::string& source_;
   size_t index_ = 0;
+  int depth_ = 0;
   SourcePos pos_;
 };
 
