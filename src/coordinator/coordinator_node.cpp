@@ -27,7 +27,7 @@
 // Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
 // binary), ~inspection_order (fm | fixed), ~until (execute | plan),
 // ~reobserve (bool), ~look/{budget, min_distance, max_distance,
-// focal_pixels, target_pixels, unmeasured_size}, ~look_view (perception's view of the head camera),
+// focal_pixels, target_pixels, view_pixels, unmeasured_size}, ~look_view (perception's view of the head camera),
 // ~output_dir, ~call_timeout and ~execution_timeout (wall seconds),
 // ~await_subscribers (how many listeners of ~state, a recorder, to wait for
 // before starting).
@@ -180,14 +180,21 @@ class Coordinator {
 
   // Observes the scene (or the region just opened) and adds what it saw to the graph.
   State observe(const std::string& region) {
-    const size_t seen = observeThrough({}, region);
+    const size_t seen = observeThrough({}, region).seen;
     publish(region.empty() ? State::Observe : State::InspectNextRegion,
             std::to_string(seen) + " objects seen" + (region.empty() ? "" : " in " + region), region);
     return State::VerifyAndGround;
   }
 
-  // Observes through `views` (perception's default views when empty); returns how many objects it saw.
-  size_t observeThrough(const std::vector<std::string>& views, const std::string& region) {
+  struct Observation {
+    size_t seen = 0;                     // objects perception reported
+    std::vector<std::string> dismissed;  // of looked_at: nothing was seen there
+  };
+
+  // Observes through `views` (perception's default views when empty) and
+  // updates the graph; `looked_at` are the objects the views were aimed at.
+  Observation observeThrough(const std::vector<std::string>& views, const std::string& region,
+                             const std::vector<std::string>& looked_at = {}) {
     Observe::Request request;
     request.vocabulary = spec_.vocabulary;
     request.views = views;
@@ -197,10 +204,11 @@ class Coordinator {
     UpdateGraph::Request update;
     update.objects = seen.objects;
     update.inspected_region = region;
+    update.looked_at = looked_at;
     const auto updated = call<UpdateGraph>("/observed_graph/update", update);
     if (!updated.success) throw NodeError("observed_graph: " + updated.message);
     graph_ = updated.graph;
-    return seen.objects.size();
+    return {seen.objects.size(), updated.dismissed};
   }
 
   State verifyAndGround() {
@@ -258,6 +266,13 @@ class Coordinator {
     if (check.result == CheckRecord::VIOLATED) role.violated.push_back({object, check.predicate});
   }
 
+  // The checks a look was for, when it found nothing where their object was.
+  static Json dismissedChecksJson(const coordinator::Look& look) {
+    Json after = Json::array();
+    for (const auto& predicate : look.unknown_predicates) after.push_back({{"predicate", predicate}, {"result", "dismissed"}});
+    return after;
+  }
+
   static Json checksAfterJson(const std::vector<std::pair<std::string, std::string>>& checks) {
     Json after = Json::array();
     for (const auto& [predicate, result] : checks) after.push_back({{"predicate", predicate}, {"result", result}});
@@ -278,7 +293,11 @@ class Coordinator {
     view["stand"] = {result.stand.x, result.stand.y, result.stand.theta};
     view["head"] = {result.pan, result.tilt};
     if (result.success) {
-      view["objects_seen"] = observeThrough({settings_.look_view}, "");
+      const Observation seen = observeThrough({settings_.look_view}, "", look.whole_in_view ? std::vector<std::string>{look.subject}
+                                                                                          : std::vector<std::string>{});
+      view["objects_seen"] = seen.seen;
+      view["dismissed"] = seen.dismissed;
+      if (!seen.dismissed.empty()) view["checks_after"] = dismissedChecksJson(look);
     } else {
       view["reason"] = result.reason;
       view["checks_after"] = Json::array();  // it resolved nothing
@@ -594,6 +613,7 @@ int main(int argc, char** argv) {
   settings.look.max_distance = private_nh.param("look/max_distance", settings.look.max_distance);
   settings.look.focal_pixels = private_nh.param("look/focal_pixels", settings.look.focal_pixels);
   settings.look.target_pixels = private_nh.param("look/target_pixels", settings.look.target_pixels);
+  settings.look.view_pixels = private_nh.param("look/view_pixels", settings.look.view_pixels);
   settings.look.unmeasured_size = private_nh.param("look/unmeasured_size", settings.look.unmeasured_size);
   settings.output_dir = private_nh.param("output_dir", settings.output_dir);
   settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);

@@ -70,7 +70,9 @@ class ObservedGraphNode {
       const auto volumes = regionVolumes();
       for (const auto& region : request.closed_regions)
         if (!graph_.findRegion(region)) throw core::InputError({"closed_regions: unknown region '" + region + "'"});
-      perception::updateGraph(graph_, nodes::fromMsg(request.objects), volumes, request.inspected_region, association_);
+      const auto matched = perception::updateGraph(graph_, nodes::fromMsg(request.objects), volumes, request.inspected_region, association_);
+      response.dismissed = perception::dismissUnmatched(graph_, request.looked_at, matched);
+      for (const auto& id : response.dismissed) ROS_INFO("observed_graph: %s dismissed: a look at it saw nothing there", id.c_str());
       for (const auto& region : request.closed_regions) graph_.markClosed(region);
       response.graph = nodes::toMsg(graph_);
       response.success = true;

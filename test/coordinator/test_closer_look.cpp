@@ -41,6 +41,7 @@ LookSettings settings() {
   s.max_distance = 0.9;
   s.focal_pixels = 400;
   s.target_pixels = 100;
+  s.view_pixels = 480;
   return s;
 }
 
@@ -54,6 +55,7 @@ TEST(CloserLook, LooksAtTheCandidateWhoseCheckIsUnknownFromNearEnoughToSeeIt) {
   EXPECT_EQ(look->target, (std::array<double, 3>{1.2, 0.4, 0.9}));
   EXPECT_DOUBLE_EQ(look->distance, 0.5);  // 0.08 m over 100 px at f = 400 px is 0.32 m: the nearest stand
   EXPECT_NE(look->why.find("OPEN_CAVITY unknown for cup_2"), std::string::npos);
+  EXPECT_TRUE(look->whole_in_view);  // 64 px of 480: seeing nothing there would mean it is not there
 }
 
 TEST(CloserLook, ALargeObjectIsLookedAtFromFartherAway) {
@@ -67,6 +69,15 @@ TEST(CloserLook, ALargeObjectIsLookedAtFromFartherAway) {
   const auto look = nextLook(graph, {role}, {}, {}, true, settings());
   ASSERT_TRUE(look);
   EXPECT_DOUBLE_EQ(look->distance, 0.8);  // 0.2 m * 400 / 100
+  EXPECT_TRUE(look->whole_in_view);
+  // A 1.6 m bench from the farthest stand spans 711 px: a view cut by its edges is no sign of absence.
+  graph.update({object("bench_1", "", {2, 1, 0.4}, 1.6)});
+  role.candidates = {"bench_1"};
+  role.unknown = {{"bench_1", "PLANAR_SUPPORT"}};
+  const auto bench = nextLook(graph, {role}, {}, {}, true, settings());
+  ASSERT_TRUE(bench);
+  EXPECT_DOUBLE_EQ(bench->distance, 0.9);
+  EXPECT_FALSE(bench->whole_in_view);
 }
 
 TEST(CloserLook, OnlyRolesTheReasonNamesAreLookedFor) {

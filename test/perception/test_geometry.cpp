@@ -245,6 +245,20 @@ TEST(UpdateGraph, KeepsIdsAcrossStepsAssignsRegionsAndMarksTheInspectedOne) {
   EXPECT_EQ(graph.step(), 2);
 }
 
+TEST(UpdateGraph, AnObjectALookAtSawNothingOfIsDismissedWithItsPlaceInItsRegion) {
+  const auto s = settings().association;
+  const std::vector<core::RegionVolume> regions{{"countertop", {1, 0, 0.9}, 0.2, 0.8, 0.25}};
+  core::ObservedGraph graph;
+  graph.addRegion({"countertop", "surface", true, {}});
+  updateGraph(graph, {observation("cup", 1.0, -0.6, 0.95), observation("cup", 1.0, 0.2, 0.95)}, regions, "", s);
+  // A look aimed at both sees cup_1 again, and nothing where cup_2 was.
+  const auto matched = updateGraph(graph, {observation("cup", 1.01, -0.6, 0.95)}, regions, "", s);
+  EXPECT_EQ(dismissUnmatched(graph, {"cup_1", "cup_2", "cup_9"}, matched), std::vector<std::string>{"cup_2"});
+  EXPECT_EQ(graph.findObject("cup_2"), nullptr);
+  ASSERT_NE(graph.findObject("cup_1"), nullptr);
+  EXPECT_EQ(graph.findRegion("countertop")->contains, std::vector<std::string>{"cup_1"});
+}
+
 TEST(UpdateGraph, AnObjectInNoRegionStandingOnAnothersTopIsOnIt) {
   const auto s = settings().association;
   core::ObservedGraph graph;

@@ -28,8 +28,9 @@ std::optional<Look> objectLook(const core::ObservedGraph& graph, const RoleState
       if (other.object == object->id) look.unknown_predicates.push_back(other.predicate);
     look.why = check.predicate + " unknown for " + object->id + " (" + role.role + ")";
     look.target = object->position;
-    const double near = largestExtent(*object, settings.unmeasured_size) * settings.focal_pixels / settings.target_pixels;
-    look.distance = std::clamp(near, settings.min_distance, settings.max_distance);
+    const double size = largestExtent(*object, settings.unmeasured_size);
+    look.distance = std::clamp(size * settings.focal_pixels / settings.target_pixels, settings.min_distance, settings.max_distance);
+    look.whole_in_view = size * settings.focal_pixels / look.distance <= settings.view_pixels;
     return look;
   }
   return std::nullopt;

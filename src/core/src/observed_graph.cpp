@@ -75,6 +75,19 @@ void ObservedGraph::addRelation(ObservedRelation relation) {
   if (std::none_of(relations_.begin(), relations_.end(), same)) relations_.push_back(std::move(relation));
 }
 
+bool ObservedGraph::removeObject(const std::string& id) {
+  const auto found = object_index_.find(id);
+  if (found == object_index_.end()) return false;
+  objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(found->second));
+  object_index_.clear();
+  for (size_t i = 0; i < objects_.size(); ++i) object_index_[objects_[i].id] = i;
+  for (auto& region : regions_) region.contains.erase(std::remove(region.contains.begin(), region.contains.end(), id), region.contains.end());
+  relations_.erase(std::remove_if(relations_.begin(), relations_.end(),
+                                  [&](const ObservedRelation& r) { return r.subject == id || r.object == id; }),
+                   relations_.end());
+  return true;
+}
+
 void ObservedGraph::clear() { *this = ObservedGraph(); }
 
 namespace {

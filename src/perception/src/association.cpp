@@ -119,4 +119,12 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
   return ids;
 }
 
+std::vector<std::string> dismissUnmatched(core::ObservedGraph& graph, const std::vector<std::string>& looked_at,
+                                          const std::vector<std::string>& matched) {
+  std::vector<std::string> dismissed;
+  for (const auto& id : looked_at)
+    if (std::find(matched.begin(), matched.end(), id) == matched.end() && graph.removeObject(id)) dismissed.push_back(id);
+  return dismissed;
+}
+
 }  // namespace grab_tamp::perception

@@ -50,6 +50,7 @@ struct LookSettings {
   double min_distance = 0.5, max_distance = 0.9;  // m, horizontally from the target
   double focal_pixels = 433;   // the head camera's focal length
   double target_pixels = 150;  // what the largest extent of a looked-at object should span
+  double view_pixels = 480;    // the head image's shorter side: an object spanning less is seen whole
   double unmeasured_size = 0.1;  // m, for an object whose extents are unknown
 };
 
@@ -60,6 +61,9 @@ struct Look {
   std::vector<std::string> unknown_predicates;  // of the object, before the look
   std::array<double, 3> target{0, 0, 0};
   double distance = 0;
+  // An object look from near enough to see the object whole: if the view
+  // then shows nothing there, it was a false detection.
+  bool whole_in_view = false;
 };
 
 // The next look, or none: the budget is spent or nothing is left to look at.

@@ -46,6 +46,9 @@ class ObservedGraph {
   void markInspected(const std::string& region_id);  // and open: inspecting opens it
   void markClosed(const std::string& region_id);
   void addRelation(ObservedRelation relation);  // a relation already there is kept once
+  // Drops an object, its place in its region and its relations (a false
+  // detection a closer look found nothing at). False when there is none.
+  bool removeObject(const std::string& id);
   void clear();
   void setStep(int step) { step_ = step; }
 

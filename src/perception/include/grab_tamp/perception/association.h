@@ -40,4 +40,10 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
                                      const std::vector<core::RegionVolume>& regions, const std::string& inspected_region,
                                      const AssociationSettings& settings);
 
+// Removes each object of `looked_at` that none of `matched` (updateGraph's
+// ids) is: a view aimed at it, near enough to see it whole, saw nothing
+// there, so it was a false detection. Returns the removed ids.
+std::vector<std::string> dismissUnmatched(core::ObservedGraph& graph, const std::vector<std::string>& looked_at,
+                                          const std::vector<std::string>& matched);
+
 }  // namespace grab_tamp::perception
