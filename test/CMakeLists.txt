@@ -129,6 +129,8 @@ add_rostest(ros/trial_record.test DEPENDENCIES test_trial)
 # How scripts/sweep_plan.py judges a record against its variant file (Python, hand-made records).
 add_rostest(ros/sweep_judge.test)
 add_rostest(ros/reobserve.test)
+# Every infeasible variant on disk, seed 0, refused for the cause its file states (scripts/sweep_plan.py).
+add_rostest(ros/variant_outcomes.test DEPENDENCIES test_trial)
 target_link_libraries(test_trial ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 target_include_directories(test_trial PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_trial coordinator_node sim_bridge_node perception_node observed_graph_node fm_spec_node grounding_node
