@@ -13,6 +13,14 @@ def main(results_dir: str) -> int:
     files = sorted(pathlib.Path(results_dir).rglob("*.xml"))
     for path in files:
         root = ElementTree.parse(path).getroot()
+        for suite in root.iter("testsuite"):
+            # rosunit's runner counts a failed unittest subTest in the suite's
+            # attributes only, with no <failure> under its test case.
+            reported = int(suite.get("failures", 0)) + int(suite.get("errors", 0))
+            shown = sum(1 for case in suite.iter("testcase") if case.find("failure") is not None or case.find("error") is not None)
+            if reported > shown:
+                failed += reported - shown
+                failures.append(f"{path.name}: {suite.get('name')} reports {reported - shown} failure(s) no test case shows")
         for case in root.iter("testcase"):
             name = f"{case.get('classname')}.{case.get('name')}"
             if case.find("failure") is not None or case.find("error") is not None:

@@ -26,9 +26,8 @@ class InfeasibleVariants(unittest.TestCase):
         rows = [json.loads(line) for line in (OUTPUT / "sweep.jsonl").read_text().splitlines()]
         on_disk = sorted(path.stem for path in REPO.glob("scenes/*/variants/*.yaml") if "\ninfeasible:" in path.read_text())
         self.assertEqual(sorted(row["variant"] for row in rows), on_disk)
-        for row in rows:
-            with self.subTest(variant=row["variant"]):
-                self.assertTrue(row["counts"], f"{row['variant']}: {row['outcome']}: {row['why']}")
+        wrongly_ended = [f"{row['variant']}: {row['outcome']}: {row['why']}" for row in rows if not row["counts"]]
+        self.assertEqual(wrongly_ended, [], "\n".join(wrongly_ended))
 
 
 if __name__ == "__main__":
