@@ -53,7 +53,6 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "conversions.h"
@@ -465,15 +464,11 @@ class Coordinator {
   }
 
   // Calls a service within the call timeout, from a thread, so that a node
-  // that hangs in its callback cannot hang the trial. The connection is
-  // persistent: roscpp 1.15 can close a per-call connection before its
-  // response is read (ros/ros_comm#1976), and a call the server answered
-  // then failed as if the node had died.
+  // that hangs in its callback cannot hang the trial.
   template <typename Service>
   typename Service::Response call(const std::string& name, typename Service::Request request) {
     const std::string node = name.substr(1, name.find('/', 1) - 1);
-    ros::ServiceClient& client = clients_[name];
-    if (!client.isValid()) client = nh_.serviceClient<Service>(name, true);
+    ros::ServiceClient client = nh_.serviceClient<Service>(name);
     if (!client.waitForExistence(ros::Duration(settings_.call_timeout))) throw NodeError(node + ": " + name + " is not up");
     auto service = std::make_shared<Service>();
     service->request = std::move(request);
@@ -598,7 +593,6 @@ class Coordinator {
   uint32_t checks_ = 0;
   Json record_ = Json::object(), stage_seconds_ = Json::object();
   std::vector<std::future<bool>> pending_;
-  std::map<std::string, ros::ServiceClient> clients_;  // persistent, by service name
 };
 
 }  // namespace
