@@ -167,7 +167,7 @@ class Coordinator {
     ProposeSpec::Request request;
     request.domain = settings_.domain;
     request.goal_text = settings_.goal_text;
-    request.regions = call<GetGraph>("/observed_graph/get", {}).graph.regions;
+    request.regions = call<GetGraph>("/observed_graph/get", {}, Repeatable::Yes).graph.regions;
     request.output_dir = settings_.output_dir;
     const auto response = call<ProposeSpec>("/fm_spec/propose_spec", request);
     record_["fm"] = {{"backend", response.backend}, {"calls", response.calls}, {"prompt_tokens", response.prompt_tokens},
@@ -216,7 +216,7 @@ class Coordinator {
     request.spec = spec_;
     request.graph = graph_;
     request.level = settings_.level;
-    const auto response = call<Ground>("/grounding/ground", request);
+    const auto response = call<Ground>("/grounding/ground", request, Repeatable::Yes);
     if (!response.success) throw NodeError("grounding: " + response.message);
     grounding_ = response.result;
     checks_ = grounding_.semantic_checks + grounding_.unary_checks + grounding_.binary_checks + grounding_.set_level_checks;
@@ -376,7 +376,7 @@ class Coordinator {
     request.grounding = grounding_.grounding;
     request.graph = graph_;
     request.output_dir = settings_.output_dir;
-    const auto response = call<PlanTask>("/astar_planner/plan", request);
+    const auto response = call<PlanTask>("/astar_planner/plan", request, Repeatable::Yes);
     if (!response.success) throw NodeError("astar_planner: " + response.message);
     record_["planning"] = {{"status", response.status}, {"expanded", response.expanded}, {"seconds", response.planning_time}};
     publish(State::Plan, response.solved ? std::to_string(response.plan.steps.size()) + " steps" : response.reason);
@@ -457,28 +457,37 @@ class Coordinator {
 
   // E2E: the evaluator's goal checker on the simulator (never used to decide).
   Json goalsInSimulator() {
-    const auto status = call<GoalStatus>("/sim_bridge/goal_status", {});
+    const auto status = call<GoalStatus>("/sim_bridge/goal_status", {}, Repeatable::Yes);
     Json goals = Json::array();
     for (size_t i = 0; i < status.goals.size(); ++i) goals.push_back({{"goal", status.goals[i]}, {"holds", bool(status.holds[i])}});
     return goals;
   }
 
+  // A call that only reads, or computes from its request alone, may be
+  // made again: roscpp 1.15 can close a call's connection before its
+  // response is read (ros/ros_comm#1976), which looks like a dead node.
+  enum class Repeatable { No, Yes };
+
   // Calls a service within the call timeout, from a thread, so that a node
   // that hangs in its callback cannot hang the trial.
   template <typename Service>
-  typename Service::Response call(const std::string& name, typename Service::Request request) {
+  typename Service::Response call(const std::string& name, typename Service::Request request,
+                                  Repeatable repeatable = Repeatable::No) {
     const std::string node = name.substr(1, name.find('/', 1) - 1);
-    ros::ServiceClient client = nh_.serviceClient<Service>(name);
-    if (!client.waitForExistence(ros::Duration(settings_.call_timeout))) throw NodeError(node + ": " + name + " is not up");
     auto service = std::make_shared<Service>();
     service->request = std::move(request);
-    auto answered = std::async(std::launch::async, [client, service]() mutable { return client.call(*service); });
-    if (answered.wait_for(std::chrono::duration<double>(settings_.call_timeout)) != std::future_status::ready) {
-      pending_.push_back(std::move(answered));  // abandoned: its thread ends when the call does
-      throw NodeError(node + ": " + name + " did not answer within " + std::to_string(settings_.call_timeout) + " s");
+    for (int attempt = 1;; ++attempt) {
+      ros::ServiceClient client = nh_.serviceClient<Service>(name);
+      if (!client.waitForExistence(ros::Duration(settings_.call_timeout))) throw NodeError(node + ": " + name + " is not up");
+      auto answered = std::async(std::launch::async, [client, service]() mutable { return client.call(*service); });
+      if (answered.wait_for(std::chrono::duration<double>(settings_.call_timeout)) != std::future_status::ready) {
+        pending_.push_back(std::move(answered));  // abandoned: its thread ends when the call does
+        throw NodeError(node + ": " + name + " did not answer within " + std::to_string(settings_.call_timeout) + " s");
+      }
+      if (answered.get()) return service->response;
+      if (repeatable == Repeatable::No || attempt == 2) throw NodeError(node + ": calling " + name + " failed (the node died?)");
+      ROS_WARN("coordinator: calling %s failed; it has no side effect, so it is called once more", name.c_str());
     }
-    if (!answered.get()) throw NodeError(node + ": calling " + name + " failed (the node died?)");
-    return service->response;
   }
 
   void publish(State state, const std::string& detail, const std::string& region = "") {
