@@ -268,9 +268,9 @@ class Coordinator {
 
   // The checks a look was for, when it found nothing where their object was.
   static Json dismissedChecksJson(const coordinator::Look& look) {
-    Json after = Json::array();
-    for (const auto& predicate : look.unknown_predicates) after.push_back({{"predicate", predicate}, {"result", "dismissed"}});
-    return after;
+    std::vector<std::pair<std::string, std::string>> dismissed;
+    for (const auto& predicate : look.unknown_predicates) dismissed.push_back({predicate, "dismissed"});
+    return checksAfterJson(dismissed);
   }
 
   static Json checksAfterJson(const std::vector<std::pair<std::string, std::string>>& checks) {
