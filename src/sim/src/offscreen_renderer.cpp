@@ -34,6 +34,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   gl_ = makeGlContext(width, height);
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
+  // Sites mark the map's places (a region's floor); a camera must not see them.
+  for (mjtByte& group : option_.sitegroup) group = 0;
   mjv_defaultCamera(&camera_);
   mjr_defaultContext(&context_);
   mjv_makeScene(model, &scene_, 2000);
