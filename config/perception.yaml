@@ -24,6 +24,12 @@ geometry:
   support_cell: 0.01          # grid of the support-area and free-area estimate
   cluster_tolerance: 0.012    # Euclidean clustering: points closer than this are one object
   min_cluster_points: 20      #   and a cluster has at least this many points
+  # an extent whose end every view sees only behind something nearer (a bin's
+  # wall, another object) by more than occlusion_margin is bounded by how far
+  # that hidden space reaches, probed every occlusion_step up to max_hidden_extent
+  occlusion_margin: 0.02
+  occlusion_step: 0.005
+  max_hidden_extent: 0.3
 
 association:
   max_distance: 0.06          # centres closer than this (m, planar) may be one object,

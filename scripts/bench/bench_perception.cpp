@@ -41,19 +41,19 @@ Truth truthOf(const sim::ObjectSpec& o) {
   Truth t;
   if (o.shape == "vessel") {
     const double wall = o.size.count("wall") ? s("wall") : 0.004;
-    t = {2 * s("radius"), 2 * s("radius"), s("height"), 2 * (s("radius") - wall), s("depth")};
+    t = {2 * s("radius"), 2 * s("radius"), s("height"), 2 * (s("radius") - wall), s("depth"), {}};
   } else if (o.shape == "stick") {
-    t = {s("length"), s("width"), s("thickness"), {}, {}};
+    t = {s("length"), s("width"), s("thickness"), {}, {}, {}};
   } else if (o.shape == "block" || o.shape == "table" || o.shape == "workpiece") {
-    t = {std::max(s("length"), s("width")), std::min(s("length"), s("width")), s("height"), {}, {}};
+    t = {std::max(s("length"), s("width")), std::min(s("length"), s("width")), s("height"), {}, {}, {}};
   } else if (o.shape == "driver") {
-    t = {s("length"), 2 * s("handle_radius"), 2 * s("handle_radius"), {}, {}};
+    t = {s("length"), 2 * s("handle_radius"), 2 * s("handle_radius"), {}, {}, {}};
   } else if (o.shape == "screw") {
-    t = {2 * s("head_radius"), 2 * s("head_radius"), s("length"), {}, {}};
+    t = {2 * s("head_radius"), 2 * s("head_radius"), s("length"), {}, {}, {}};
   } else if (o.shape == "seat") {
-    t = {s("length"), s("width"), s("height") + 0.5, {}, {}};  // the backrest rises 0.5 above the cushion
+    t = {s("length"), s("width"), s("height") + 0.5, {}, {}, {}};  // the backrest rises 0.5 above the cushion
   } else if (o.shape == "disc") {
-    t = {2 * s("radius"), 2 * s("radius"), s("thickness"), {}, {}};
+    t = {2 * s("radius"), 2 * s("radius"), s("thickness"), {}, {}, {}};
   }
   if (sim::nominalSize(o) > 0) t.nominal_size = sim::nominalSize(o);
   return t;

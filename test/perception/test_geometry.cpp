@@ -178,6 +178,74 @@ TEST(Geometry, MoreNoiseMeansLargerStandardDeviations) {
   EXPECT_LT(stddev_at(0.0005), stddev_at(0.004));
 }
 
+// A camera 1 m above the floor looking straight down, 5 mm per pixel there;
+// the pixel columns over x in [0.05, 0.15] show something 0.3 m tall.
+SensorFrame floorSeenFromAboveWithAWall(bool wall) {
+  SensorFrame frame;
+  frame.view = "above";
+  frame.camera = {200, 200, 200, 200, 100, 100};
+  Eigen::Matrix3d axes;
+  axes.col(0) = Eigen::Vector3d::UnitX();
+  axes.col(1) = -Eigen::Vector3d::UnitY();
+  axes.col(2) = -Eigen::Vector3d::UnitZ();
+  frame.world_from_camera = Eigen::Translation3d(0, 0, 1) * Eigen::Quaterniond(axes);
+  frame.depth = cv::Mat(200, 200, CV_32FC1, cv::Scalar(1.0f));
+  if (wall) frame.depth.colRange(110, 131).setTo(0.7f);
+  return frame;
+}
+
+// 25 cm long from x = -0.10, of which the 15 cm up to the wall were measured.
+ObjectGeometry stickUpToTheWall() {
+  ObjectGeometry stick;
+  stick.position = {-0.025, 0, 0.002};
+  stick.extents.length = core::Quantity{0.15, 0.001};
+  stick.extents.width = core::Quantity{0.01, 0.001};
+  stick.extents.height = core::Quantity{0.004, 0.001};
+  return stick;
+}
+
+TEST(Occlusion, AnEndBehindSomethingNearerCouldGoOnAsFarAsTheHiddenSpaceReaches) {
+  const auto s = settings().geometry;
+  const ObjectGeometry stick = stickUpToTheWall();
+  const SensorFrame frame = floorSeenFromAboveWithAWall(true);
+  const std::vector<ViewOfObject> views{{&frame, cv::Rect(), cv::Mat()}};
+  EXPECT_NEAR(hiddenExtension(stick, {0.05, 0, 0.002}, Eigen::Vector3d::UnitX(), views, s), 0.10, 2 * s.occlusion_step);
+  EXPECT_EQ(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), views, s), 0.0);  // the floor shows past it
+  // A second view that sees the floor there bounds it.
+  const SensorFrame clear = floorSeenFromAboveWithAWall(false);
+  const std::vector<ViewOfObject> both{{&frame, cv::Rect(), cv::Mat()}, {&clear, cv::Rect(), cv::Mat()}};
+  EXPECT_EQ(hiddenExtension(stick, {0.05, 0, 0.002}, Eigen::Vector3d::UnitX(), both, s), 0.0);
+}
+
+// A stick a pixel wide whose points up to x = -0.10 fell to the filters
+// still shows in its mask, at the floor's depth, as far as x = -0.15.
+TEST(Occlusion, AMaskThatReachesPastTheMeasuredPointsCouldBeTheObject) {
+  const auto s = settings().geometry;
+  const ObjectGeometry stick = stickUpToTheWall();
+  const SensorFrame frame = floorSeenFromAboveWithAWall(false);
+  const cv::Rect box(60, 98, 30, 5);  // u = 200 x + 100 from x = -0.20 to -0.05
+  cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
+  mask.colRange(10, 30).setTo(255);  // x from -0.15
+  EXPECT_NEAR(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), {{&frame, box, mask}}, s), 0.05,
+              2 * s.occlusion_step);
+}
+
+TEST(Occlusion, AStickHalfBehindAWallIsBoundedAroundItsTrueLengthAndAWholeOneIsNot) {
+  const auto s = settings().geometry;
+  ObjectGeometry stick = stickUpToTheWall();
+  const SensorFrame frame = floorSeenFromAboveWithAWall(true);
+  boundOccludedExtents(stick, {{&frame, cv::Rect(), cv::Mat()}}, s);
+  EXPECT_GT(stick.extents.length->value, 0.15);
+  EXPECT_NEAR(stick.extents.length->value, 0.25, 2 * stick.extents.length->stddev);
+  EXPECT_GT(stick.extents.length->stddev, 0.02);
+  EXPECT_DOUBLE_EQ(stick.extents.width->value, 0.01);  // its sides show the floor
+  const SensorFrame clear = floorSeenFromAboveWithAWall(false);
+  ObjectGeometry whole = stickUpToTheWall();
+  boundOccludedExtents(whole, {{&clear, cv::Rect(), cv::Mat()}}, s);
+  EXPECT_DOUBLE_EQ(whole.extents.length->value, 0.15);
+  EXPECT_DOUBLE_EQ(whole.extents.length->stddev, 0.001);
+}
+
 TEST(FreeArea, ObjectsStandingOnATopTakeTheirFootprint) {
   core::ObjectEvidence table, plate, elsewhere;
   table.position = {1, 0, 0.225};

@@ -368,6 +368,77 @@ Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearanc
   return above;
 }
 
+namespace {
+
+// What a view shows where a point past an object's end lies: something
+// else nearer than the point (or the point is outside the image), the
+// object's own mask at about the point's depth (its points there fell to the
+// filters: a stick a pixel wide), or the point free: what lies behind it,
+// or the object's own surface in front of it (a vessel's near wall before
+// its far side), which the measurement already models.
+enum class Sight { Hidden, Object, Free };
+
+bool withinBox(const ObjectGeometry& g, const Eigen::Vector3d& point, double margin) {
+  const double dx = point.x() - g.position[0], dy = point.y() - g.position[1];
+  const double along = std::cos(g.yaw) * dx + std::sin(g.yaw) * dy, across = -std::sin(g.yaw) * dx + std::cos(g.yaw) * dy;
+  return std::abs(along) <= 0.5 * g.extents.length->value + margin && std::abs(across) <= 0.5 * g.extents.width->value + margin &&
+         std::abs(point.z() - g.position[2]) <= 0.5 * g.extents.height->value + margin;
+}
+
+Sight sightOf(const ViewOfObject& view, const ObjectGeometry& object, const Eigen::Vector3d& point, const GeometrySettings& s) {
+  const SensorFrame& frame = *view.frame;
+  const Eigen::Vector3d p = frame.world_from_camera.inverse() * point;
+  if (p.z() <= 0) return Sight::Hidden;
+  const PinholeCamera& k = frame.camera;
+  const int u = static_cast<int>(std::lround(k.fx * p.x() / p.z() + k.cx));
+  const int v = static_cast<int>(std::lround(k.fy * p.y() / p.z() + k.cy));
+  if (u < 0 || v < 0 || u >= frame.depth.cols || v >= frame.depth.rows) return Sight::Hidden;
+  const float depth = frame.depth.at<float>(v, u);
+  if (!(depth > 0.0f)) return Sight::Free;
+  if (depth < p.z() - s.occlusion_margin) {
+    const Eigen::Vector3d shown = frame.world_from_camera * (p * (depth / p.z()));
+    return withinBox(object, shown, s.occlusion_step) ? Sight::Free : Sight::Hidden;
+  }
+  const double behind = s.occlusion_step + p.z() / k.fx;  // the point rounded to its pixel
+  const bool in_mask = view.box.contains({u, v}) && (view.mask.empty() || view.mask.at<uint8_t>(v - view.box.y, u - view.box.x));
+  return in_mask && depth <= p.z() + behind ? Sight::Object : Sight::Free;
+}
+
+Quantity bounded(const Quantity& seen, double hidden) {
+  if (hidden <= 0) return seen;
+  return {seen.value + 0.5 * hidden, std::max(seen.stddev, 0.5 * hidden / kBoundsAtStddevs)};
+}
+
+}  // namespace
+
+double hiddenExtension(const ObjectGeometry& object, const Eigen::Vector3d& end, const Eigen::Vector3d& direction,
+                       const std::vector<ViewOfObject>& views, const GeometrySettings& s) {
+  double hidden = 0;
+  for (double ahead = s.occlusion_step; ahead <= s.max_hidden_extent + 1e-9; ahead += s.occlusion_step) {
+    const Eigen::Vector3d point = end + ahead * direction;
+    const bool seen_free = std::any_of(views.begin(), views.end(),
+                                       [&](const ViewOfObject& view) { return sightOf(view, object, point, s) == Sight::Free; });
+    if (seen_free) break;
+    hidden = ahead;
+  }
+  return hidden;
+}
+
+void boundOccludedExtents(ObjectGeometry& g, const std::vector<ViewOfObject>& views, const GeometrySettings& s) {
+  if (views.empty() || !g.extents.length || !g.extents.width || !g.extents.height) return;
+  const Eigen::Vector3d centre(g.position[0], g.position[1], g.position[2]);
+  const Eigen::Vector3d along(std::cos(g.yaw), std::sin(g.yaw), 0), across(-std::sin(g.yaw), std::cos(g.yaw), 0);
+  const auto hiddenBeyondEnds = [&](const Eigen::Vector3d& axis, double extent) {
+    return hiddenExtension(g, centre + 0.5 * extent * axis, axis, views, s) +
+           hiddenExtension(g, centre - 0.5 * extent * axis, -axis, views, s);
+  };
+  const double hidden_length = hiddenBeyondEnds(along, g.extents.length->value);
+  const double hidden_width = hiddenBeyondEnds(across, g.extents.width->value);
+  g.extents.length = bounded(*g.extents.length, hidden_length);
+  g.extents.width = bounded(*g.extents.width, hidden_width);
+  if (hidden_width > 0) g.grasp_width = g.extents.width;
+}
+
 std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
                                               std::optional<double> standing_on, const GeometrySettings& settings) {
   if (cloud.size() < static_cast<size_t>(std::max(settings.min_points, 3))) return std::nullopt;

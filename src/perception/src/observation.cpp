@@ -19,6 +19,7 @@ struct MergedObject {
   std::string label;
   double score = 0;
   std::vector<std::string> views;
+  std::vector<ViewOfObject> seen_in;
   Cloud::Ptr cloud = std::make_shared<Cloud>();
   double pixel_size = 0;
   std::vector<double> surface_heights;  // of what it stands on, one per view that saw around it
@@ -30,6 +31,7 @@ struct MergedObject {
 void MergedObject::absorb(MergedObject&& other) {
   *cloud += *other.cloud;
   views.insert(views.end(), other.views.begin(), other.views.end());
+  seen_in.insert(seen_in.end(), other.seen_in.begin(), other.seen_in.end());
   pixel_size = std::max(pixel_size, other.pixel_size);
   surface_heights.insert(surface_heights.end(), other.surface_heights.begin(), other.surface_heights.end());
   if (other.score > score) {
@@ -91,9 +93,10 @@ bool cutByBorder(const cv::Rect& box, const SensorFrame& frame, int margin) {
 
 std::optional<core::ObjectEvidence> measured(const MergedObject& object, const GeometrySettings& g) {
   const Cloud::Ptr cloud = filteredCloud(*object.cloud, g);
-  const auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
+  auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
                                         median(object.surface_heights), g);
   if (!geometry) return std::nullopt;
+  boundOccludedExtents(*geometry, object.seen_in, g);
   return evidenceOf(object, *geometry);
 }
 
@@ -150,6 +153,7 @@ std::vector<core::ObjectEvidence> ObservationPipeline::observe(const std::vector
       object.label = detection.label;
       object.score = detection.score;
       object.views = {frame.view};
+      object.seen_in = {{&frame, detection.box, detection.mask}};
       object.cloud = cloud;
       object.pixel_size = pixelFootprint(frame, *cloud);
       object.best = std::move(detection);

@@ -67,6 +67,9 @@ void readGeometry(const FieldReader& r, GeometrySettings& g) {
   g.support_cell = numberInRange(r, "support_cell", 1e-3, 0.5);
   g.cluster_tolerance = numberInRange(r, "cluster_tolerance", 1e-4, 1);
   g.min_cluster_points = integerInRange(r, "min_cluster_points", 1, 1000000);
+  g.occlusion_margin = numberInRange(r, "occlusion_margin", 1e-3, 1);
+  g.occlusion_step = numberInRange(r, "occlusion_step", 1e-4, 0.1);
+  g.max_hidden_extent = numberInRange(r, "max_hidden_extent", 0, 10);
 }
 
 void readSimDetector(const FieldReader& r, SimDetectorSettings& s) {
@@ -116,7 +119,7 @@ PerceptionSettings PerceptionSettings::fromDocument(const core::Json& document, 
   readSection(root, "geometry",
               {"voxel_leaf", "max_points", "outlier_neighbours", "outlier_stddev", "min_points", "max_range", "depth_noise", "extent_quantile", "rim_band",
                "opening_percentile", "min_cavity_drop", "support_plane_tolerance", "surface_clearance", "min_support_fraction", "max_above_top_fraction",
-               "support_cell", "cluster_tolerance", "min_cluster_points"},
+               "support_cell", "cluster_tolerance", "min_cluster_points", "occlusion_margin", "occlusion_step", "max_hidden_extent"},
               [&](const FieldReader& r) { readGeometry(r, s.geometry); });
   readSection(root, "association", {"max_distance", "min_overlap", "compatible_labels"}, [&](const FieldReader& r) {
     s.association.max_distance = numberInRange(r, "max_distance", 1e-3, 10);

@@ -55,6 +55,30 @@ struct ObjectGeometry {
 std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
                                               std::optional<double> standing_on, const GeometrySettings& settings);
 
+// One view an object was seen in: the frame and the object's mask there
+// (CV_8UC1 of the box's size).
+struct ViewOfObject {
+  const SensorFrame* frame = nullptr;
+  cv::Rect box;
+  cv::Mat mask;
+};
+
+// How far past `end`, along the unit `direction`, the measured `object`
+// could go on: as long as every view shows, at each point, something nearer
+// than it by more than settings.occlusion_margin that is not the object's
+// own box (or has the point outside its image), or the object's own mask at
+// about the point's depth (the filters dropped its points there), up to
+// settings.max_hidden_extent. 0 when some view sees past the end.
+double hiddenExtension(const ObjectGeometry& object, const Eigen::Vector3d& end, const Eigen::Vector3d& direction,
+                       const std::vector<ViewOfObject>& views, const GeometrySettings& settings);
+
+// A length or width whose ends the views saw only up to an occluder (a
+// bin's wall, another object), or whose mask reaches past its measured
+// points, is known only to lie between what was measured and what the
+// hidden space allows: it spans those bounds, like a floor no camera saw,
+// and so does the grasp width for a hidden width.
+void boundOccludedExtents(ObjectGeometry& geometry, const std::vector<ViewOfObject>& views, const GeometrySettings& settings);
+
 // The cloud without the points of the surface at `surface_height` (what a
 // mask spills onto around the object's foot).
 Cloud::Ptr abovePlane(const Cloud& cloud, double surface_height, double clearance);

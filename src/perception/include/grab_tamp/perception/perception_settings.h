@@ -27,6 +27,12 @@ struct GeometrySettings {
   double support_cell = 0.01;
   double cluster_tolerance = 0.012;
   int min_cluster_points = 20;
+  // An extent's end is hidden where every view shows something nearer than
+  // it by this much; the extent is then bounded by how far the hidden space
+  // goes, probed in steps, up to a limit.
+  double occlusion_margin = 0.02;
+  double occlusion_step = 0.005;
+  double max_hidden_extent = 0.3;
 };
 
 struct AssociationSettings {
