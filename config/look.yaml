@@ -6,3 +6,4 @@ focal_pixels: 433       # the head camera's focal length (fovy 58 degrees, 480 r
 target_pixels: 150      # a looked-at object's largest extent should span this many pixels
 view_pixels: 480        # an object spanning fewer is seen whole: a look that then sees nothing there dismisses it
 unmeasured_size: 0.1    # m, for an object whose extents are unknown
+stick_elongation: 3.0   # length / width from which an object is looked at from across its length, so both ends show

@@ -27,7 +27,7 @@
 // Parameters: ~domain, ~goal_text, ~verification_level (semantic | unary |
 // binary), ~inspection_order (fm | fixed), ~until (execute | plan),
 // ~reobserve (bool), ~look/{budget, min_distance, max_distance,
-// focal_pixels, target_pixels, view_pixels, unmeasured_size}, ~look_view (perception's view of the head camera),
+// focal_pixels, target_pixels, view_pixels, unmeasured_size, stick_elongation}, ~look_view (perception's view of the head camera),
 // ~output_dir, ~call_timeout and ~execution_timeout (wall seconds),
 // ~await_subscribers (how many listeners of ~state, a recorder, to wait for
 // before starting).
@@ -247,9 +247,10 @@ class Coordinator {
       role.candidates = candidates.semantic;
       for (const auto& check : candidates.rejections)
         if (!check.objects.empty()) addCheck(role, check.objects.front(), check);
-      for (const auto& check : grounding_.relation_failures)  // each of its objects that is a candidate of the role
-        for (const auto& object : check.objects)
-          if (std::find(role.candidates.begin(), role.candidates.end(), object) != role.candidates.end()) addCheck(role, object, check);
+      for (const auto* relations : {&grounding_.relation_failures, &grounding_.unknown_relations})
+        for (const auto& check : *relations)  // each of its objects that is a candidate of the role
+          for (const auto& object : check.objects)
+            if (std::find(role.candidates.begin(), role.candidates.end(), object) != role.candidates.end()) addCheck(role, object, check);
       for (const auto& item : grounding_.reason_items)
         for (const auto& named : item.roles)
           if (core::roleOfInstance(named) == role.role) {
@@ -262,8 +263,12 @@ class Coordinator {
   }
 
   static void addCheck(coordinator::RoleState& role, const std::string& object, const CheckRecord& check) {
-    if (check.result == CheckRecord::UNKNOWN) role.unknown.push_back({object, check.predicate});
-    if (check.result == CheckRecord::VIOLATED) role.violated.push_back({object, check.predicate});
+    auto& checks = check.result == CheckRecord::UNKNOWN ? role.unknown : role.violated;
+    if (check.result == CheckRecord::SATISFIED) return;
+    const bool known = std::any_of(checks.begin(), checks.end(), [&](const coordinator::UnknownCheck& c) {
+      return c.object == object && c.predicate == check.predicate;
+    });
+    if (!known) checks.push_back({object, check.predicate});
   }
 
   // The checks a look was for, when it found nothing where their object was.
@@ -286,7 +291,7 @@ class Coordinator {
     const coordinator::Look& look = looks_.back();
     publish(State::Reobserve, look.why);
     Json view = {{"kind", look.kind == coordinator::Look::Kind::Object ? "object" : "place"}, {"subject", look.subject},
-                 {"role", look.role}, {"why", look.why}, {"target", look.target}, {"distance", look.distance}};
+                 {"role", look.role}, {"why", look.why}, {"target", look.target}, {"distance", look.distance}, {"around", look.around}};
     const LookResult result = lookAt(look);
     view["success"] = bool(result.success);
     view["base_moved"] = bool(result.base_moved);
@@ -316,6 +321,7 @@ class Coordinator {
     goal.target.point.y = look.target[1];
     goal.target.point.z = look.target[2];
     goal.distance = look.distance;
+    goal.around = look.around;
     client.sendGoal(goal);
     if (!finishedWithin(client, settings_.call_timeout)) {
       client.cancelGoal();
@@ -624,6 +630,7 @@ int main(int argc, char** argv) {
   settings.look.target_pixels = private_nh.param("look/target_pixels", settings.look.target_pixels);
   settings.look.view_pixels = private_nh.param("look/view_pixels", settings.look.view_pixels);
   settings.look.unmeasured_size = private_nh.param("look/unmeasured_size", settings.look.unmeasured_size);
+  settings.look.stick_elongation = private_nh.param("look/stick_elongation", settings.look.stick_elongation);
   settings.output_dir = private_nh.param("output_dir", settings.output_dir);
   settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);
   settings.execution_timeout = private_nh.param("execution_timeout", settings.execution_timeout);
@@ -642,9 +649,9 @@ int main(int argc, char** argv) {
   }
   const auto& look = settings.look;
   if (look.budget < 0 || !(look.min_distance > 0) || !(look.max_distance >= look.min_distance) || !(look.focal_pixels > 0) ||
-      !(look.target_pixels > 0) || !(look.unmeasured_size > 0)) {
+      !(look.target_pixels > 0) || !(look.unmeasured_size > 0) || !(look.stick_elongation >= 1)) {
     ROS_FATAL("coordinator: ~look: budget must be >= 0, 0 < min_distance <= max_distance, focal_pixels, target_pixels "
-              "and unmeasured_size > 0");
+              "and unmeasured_size > 0, stick_elongation >= 1");
     return 2;
   }
   if (settings.call_timeout <= 0 || settings.execution_timeout <= 0) {

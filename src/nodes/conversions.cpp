@@ -266,9 +266,11 @@ grab_tamp::GroundingResult toMsg(const core::TaskSpec& spec, const core::Observe
     for (const auto& rejection : role.rejections) candidates.rejections.push_back(toMsg(rejection));
     msg.candidates.push_back(candidates);
   }
-  for (const auto& relation : outcome.verification.relations)
+  for (const auto& relation : outcome.verification.relations) {
     if (relation.checked && relation.satisfied == 0 && relation.closest_failure)
       msg.relation_failures.push_back(toMsg(*relation.closest_failure));
+    for (const auto& pair : relation.unknown_pairs) msg.unknown_relations.push_back(toMsg(pair));
+  }
   msg.semantic_checks = static_cast<uint32_t>(outcome.checks.semantic);
   msg.unary_checks = static_cast<uint32_t>(outcome.checks.unary);
   msg.binary_checks = static_cast<uint32_t>(outcome.checks.binary);

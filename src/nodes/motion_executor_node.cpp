@@ -224,7 +224,7 @@ class MotionExecutor {
       });
       motion::Looker looker(scene_.model.get(), motion_, manipulator, controller_);
       const auto& p = goal.target.point;
-      const motion::LookOutcome outcome = looker.look(Eigen::Vector3d(p.x, p.y, p.z), goal.distance);
+      const motion::LookOutcome outcome = looker.look(Eigen::Vector3d(p.x, p.y, p.z), goal.distance, goal.around);
       result.stand.x = outcome.stand.x;
       result.stand.y = outcome.stand.y;
       result.stand.theta = outcome.stand.yaw;

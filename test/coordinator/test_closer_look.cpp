@@ -1,6 +1,8 @@
 // The closer look's choice of what to look at, on hand-made graphs and grounding states.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grab_tamp/coordinator/closer_look.h"
 
 namespace grab_tamp::coordinator {
@@ -56,6 +58,43 @@ TEST(CloserLook, LooksAtTheCandidateWhoseCheckIsUnknownFromNearEnoughToSeeIt) {
   EXPECT_DOUBLE_EQ(look->distance, 0.5);  // 0.08 m over 100 px at f = 400 px is 0.32 m: the nearest stand
   EXPECT_NE(look->why.find("OPEN_CAVITY unknown for cup_2"), std::string::npos);
   EXPECT_TRUE(look->whole_in_view);  // 64 px of 480: seeing nothing there would mean it is not there
+}
+
+TEST(CloserLook, AStickIsLookedAtFromAcrossItsLengthAndACupFromAnywhere) {
+  core::ObservedGraph graph;
+  graph.addRegion({"B1", "bin", true, {}, true});
+  core::ObjectEvidence stirrer = object("stirrer_1", "B1", {0.75, -0.9, 0.02}, 0.1);
+  stirrer.label = "stirrer";
+  stirrer.yaw = 1.5;
+  stirrer.extents.width = core::Quantity{0.01, 0.003};
+  graph.update({stirrer});
+  RoleState role{"stirrer", {"stirrer_1"}, {{"stirrer_1", "REACHES_BOTTOM"}}, {}, true, false};
+  const auto look = nextLook(graph, {role}, {}, {}, true, settings());
+  ASSERT_TRUE(look);
+  ASSERT_EQ(look->around.size(), 2u);
+  EXPECT_NEAR(std::abs(std::remainder(look->around[0] - 1.5, 2 * M_PI)), M_PI / 2, 1e-9);
+  EXPECT_NEAR(std::abs(std::remainder(look->around[1] - look->around[0], 2 * M_PI)), M_PI, 1e-9);
+  const auto at_cup = nextLook(sideboardWithTwoCups(), {cupsWithOneUnknown()}, {}, {}, true, settings());
+  ASSERT_TRUE(at_cup);
+  EXPECT_TRUE(at_cup->around.empty());  // no width measured: no stick
+}
+
+// An unknown relation names two objects: the look goes to the one whose
+// evidence is less certain, whichever role comes first.
+TEST(CloserLook, OfAnUnknownPairTheLessCertainObjectIsLookedAt) {
+  core::ObservedGraph graph;
+  graph.addRegion({"B1", "bin", true, {}, true});
+  core::ObjectEvidence cup = object("cup_1", "B1", {0.5, -0.9, 0.9}, 0.08);
+  core::ObjectEvidence stirrer = object("stirrer_1", "B1", {0.75, -0.9, 0.02}, 0.15);
+  stirrer.extents.length = core::Quantity{0.15, 0.04};  // one end hidden
+  graph.update({cup, stirrer});
+  RoleState cups{"coffee_cup", {"cup_1"}, {{"cup_1", "REACHES_BOTTOM"}}, {}, true, true};
+  RoleState stirrers{"stirrer", {"stirrer_1"}, {{"stirrer_1", "REACHES_BOTTOM"}}, {}, true, true};
+  const auto look = nextLook(graph, {cups, stirrers}, {}, {}, true, settings());
+  ASSERT_TRUE(look);
+  EXPECT_EQ(look->subject, "stirrer_1");
+  EXPECT_EQ(look->role, "stirrer");
+  EXPECT_EQ(look->unknown_predicates, std::vector<std::string>{"REACHES_BOTTOM"});
 }
 
 TEST(CloserLook, ALargeObjectIsLookedAtFromFartherAway) {

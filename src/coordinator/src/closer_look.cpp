@@ -16,24 +16,67 @@ double largestExtent(const core::ObjectEvidence& object, double unmeasured) {
   return size > 0 ? size : unmeasured;
 }
 
-std::optional<Look> objectLook(const core::ObservedGraph& graph, const RoleState& role, const std::vector<Look>& taken,
-                               const LookSettings& settings) {
-  for (const auto& check : role.unknown) {
-    const core::ObjectEvidence* object = graph.findObject(check.object);
-    if (!object || lookedAt(taken, object->id)) continue;
-    Look look;
-    look.subject = object->id;
-    look.role = role.role;
-    for (const auto& other : role.unknown)
-      if (other.object == object->id) look.unknown_predicates.push_back(other.predicate);
-    look.why = check.predicate + " unknown for " + object->id + " (" + role.role + ")";
-    look.target = object->position;
-    const double size = largestExtent(*object, settings.unmeasured_size);
-    look.distance = std::clamp(size * settings.focal_pixels / settings.target_pixels, settings.min_distance, settings.max_distance);
-    look.whole_in_view = size * settings.focal_pixels / look.distance <= settings.view_pixels;
-    return look;
+std::vector<double> acrossIfStick(const core::ObjectEvidence& object, double min_elongation) {
+  const auto& e = object.extents;
+  if (!e.length || !e.width || e.length->value < min_elongation * e.width->value) return {};
+  constexpr double kQuarterTurn = 1.57079632679489661923;
+  return {object.yaw + kQuarterTurn, object.yaw - kQuarterTurn};
+}
+
+// The largest standard deviation of the object's measured sizes relative to the size.
+double relativeUncertainty(const core::ObjectEvidence& object) {
+  double largest = 0;
+  const auto& e = object.extents;
+  for (const auto& q : {e.length, e.width, e.height, object.cavity.opening, object.cavity.inner_depth, object.support.height,
+                        object.support.area, object.grasp_width})
+    if (q) largest = std::max(largest, q->stddev / std::max(std::abs(q->value), 1e-3));
+  return largest;
+}
+
+struct UncertainCandidate {
+  const RoleState* role = nullptr;
+  const core::ObjectEvidence* object = nullptr;
+  std::string predicate;  // its first unknown check
+};
+
+// A candidate of a role in the reason with an unknown check, not yet looked
+// at: the one whose evidence is the least certain (of the two objects of an
+// unknown relation, the one a look can improve most).
+std::optional<UncertainCandidate> mostUncertain(const core::ObservedGraph& graph, const std::vector<RoleState>& roles,
+                                                const std::vector<Look>& taken) {
+  std::optional<UncertainCandidate> best;
+  double best_uncertainty = -1;
+  for (const auto& role : roles) {
+    if (!role.in_reason) continue;
+    for (const auto& check : role.unknown) {
+      const core::ObjectEvidence* object = graph.findObject(check.object);
+      if (!object || lookedAt(taken, object->id)) continue;
+      const double uncertainty = relativeUncertainty(*object);
+      if (uncertainty <= best_uncertainty) continue;
+      best = UncertainCandidate{&role, object, check.predicate};
+      best_uncertainty = uncertainty;
+    }
   }
-  return std::nullopt;
+  return best;
+}
+
+std::optional<Look> objectLook(const core::ObservedGraph& graph, const std::vector<RoleState>& roles, const std::vector<Look>& taken,
+                               const LookSettings& settings) {
+  const auto chosen = mostUncertain(graph, roles, taken);
+  if (!chosen) return std::nullopt;
+  const core::ObjectEvidence& object = *chosen->object;
+  Look look;
+  look.subject = object.id;
+  look.role = chosen->role->role;
+  for (const auto& other : chosen->role->unknown)
+    if (other.object == object.id) look.unknown_predicates.push_back(other.predicate);
+  look.why = chosen->predicate + " unknown for " + object.id + " (" + look.role + ")";
+  look.target = object.position;
+  look.around = acrossIfStick(object, settings.stick_elongation);
+  const double size = largestExtent(object, settings.unmeasured_size);
+  look.distance = std::clamp(size * settings.focal_pixels / settings.target_pixels, settings.min_distance, settings.max_distance);
+  look.whole_in_view = size * settings.focal_pixels / look.distance <= settings.view_pixels;
+  return look;
 }
 
 // Where an object stands: its region, or, in none, the object itself.
@@ -94,9 +137,7 @@ std::optional<Look> nextLook(const core::ObservedGraph& graph, const std::vector
                              const std::vector<RegionPoint>& inspected, const std::vector<Look>& taken, bool regions_left,
                              const LookSettings& settings) {
   if (static_cast<int>(taken.size()) >= settings.budget) return std::nullopt;
-  for (const auto& role : roles)
-    if (role.in_reason)
-      if (auto look = objectLook(graph, role, taken, settings)) return look;
+  if (auto look = objectLook(graph, roles, taken, settings)) return look;
   if (regions_left) return std::nullopt;
   for (const auto& role : roles)
     if (role.in_reason && role.short_of_candidates)

@@ -125,9 +125,15 @@ RelationTable verifyRelation(const Relation& relation, const RoleCandidates& a, 
         table.allowed[row * table.words_per_row + col / 64] |= uint64_t{1} << (col % 64);
         continue;
       }
-      result.truth == Truth::Violated ? ++table.violated : ++table.unknown;
+      const CheckRecord record{predicate.name, {graph.objects()[oa].id, graph.objects()[ob].id}, result};
+      if (result.truth == Truth::Violated) {
+        ++table.violated;
+      } else {
+        ++table.unknown;
+        table.unknown_pairs.push_back(record);
+      }
       if (!table.closest_failure || result.margin > table.closest_failure->result.margin) {
-        table.closest_failure = CheckRecord{predicate.name, {graph.objects()[oa].id, graph.objects()[ob].id}, result};
+        table.closest_failure = record;
       }
     }
   }

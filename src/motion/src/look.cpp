@@ -85,16 +85,17 @@ Looker::Looker(const mjModel* model, const MotionSettings& settings, Manipulator
     : settings_(settings.look), manipulator_(manipulator), controller_(controller),
       kinematics_(model, settings.robot), aim_(model, settings) {}
 
-std::vector<std::pair<BasePose, HeadAngles>> Looker::stands(const Eigen::Vector3d& target, double distance, const BasePose& from) {
-  std::vector<std::pair<BasePose, HeadAngles>> found;
+std::vector<std::pair<BasePose, HeadAngles>> Looker::stands(const Eigen::Vector3d& target, double distance, const BasePose& from,
+                                                            std::vector<double> around) {
   const double towards_robot = std::atan2(from.y - target.y(), from.x - target.x());
   const double step = 2 * M_PI / settings_.headings;
-  for (int k = 0; k < settings_.headings; ++k) {
-    const double offset = (k % 2 ? 1 : -1) * ((k + 1) / 2) * step;  // 0, +1, -1, +2, ... steps from the robot's side
+  for (int k = 0; k < settings_.headings; ++k)
+    around.push_back(towards_robot + (k % 2 ? 1 : -1) * ((k + 1) / 2) * step);  // 0, +1, -1, +2, ... steps from the robot's side
+  std::vector<std::pair<BasePose, HeadAngles>> found;
+  for (const double direction : around)
     for (const double side : {1.0, -1.0})
-      if (auto stand = standAround(target, distance, towards_robot + offset, side))
+      if (auto stand = standAround(target, distance, direction, side))
         if (aim_.sees(stand->first, stand->second, target)) found.push_back(*stand);
-  }
   return found;
 }
 
@@ -115,7 +116,7 @@ std::optional<std::pair<BasePose, HeadAngles>> Looker::standAround(const Eigen::
   return std::nullopt;
 }
 
-LookOutcome Looker::look(const Eigen::Vector3d& target, double distance) {
+LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const std::vector<double>& around) {
   const std::vector<double> state = controller_.worldState();
   kinematics_.setWorldState(state.data());
   aim_.setWorldState(state);
@@ -124,7 +125,7 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance) {
   result.outcome = {Failure::Collision,
                     "look: no free stand " + std::to_string(distance) + " m from the point aims the head at it with a clear line of sight"};
   int attempts = 0;
-  for (const auto& [stand, head] : stands(target, distance, from)) {
+  for (const auto& [stand, head] : stands(target, distance, from, around)) {
     if (!manipulator_.standsFree(stand)) continue;
     if (attempts++ == settings_.attempts) break;
     result.outcome = manipulator_.driveBase(stand);

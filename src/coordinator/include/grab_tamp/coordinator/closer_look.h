@@ -2,11 +2,11 @@
 // The closer look (REOBSERVE): when the grounding is incomplete, which
 // object or region to look at again with the head camera, and from how far.
 // Chosen from G_O's evidence and the grounding's reason alone:
-//  - a candidate of a role in the reason whose unary check, or whose
-//    relation's closest pair when no pair satisfies it, is *unknown*: the
+//  - a candidate of a role in the reason with an *unknown* unary or
+//    relation check, the one whose evidence is least certain first: the
 //    object, from near enough that its largest extent spans
 //    `target_pixels` (before inspecting another region: the evidence is
-//    what is missing, not the object);
+//    what is missing, not the object), and a stick from across its length;
 //  - once no region is left to inspect, a role short of candidates (its
 //    instances conflict, or some have none) whose candidates were seen: the
 //    place they stand, from afar, for the ones they hide;
@@ -52,6 +52,7 @@ struct LookSettings {
   double target_pixels = 150;  // what the largest extent of a looked-at object should span
   double view_pixels = 480;    // the head image's shorter side: an object spanning less is seen whole
   double unmeasured_size = 0.1;  // m, for an object whose extents are unknown
+  double stick_elongation = 3.0;  // length / width from which an object is looked at across its length
 };
 
 struct Look {
@@ -61,6 +62,9 @@ struct Look {
   std::vector<std::string> unknown_predicates;  // of the object, before the look
   std::array<double, 3> target{0, 0, 0};
   double distance = 0;
+  // Directions from the target (radians) to stand in first: across a
+  // stick, whose two ends a view along it would see one behind the other.
+  std::vector<double> around;
   // An object look from near enough to see the object whole: if the view
   // then shows nothing there, it was a false detection.
   bool whole_in_view = false;

@@ -40,6 +40,7 @@ struct RelationTable {
   std::vector<float> margin;      // rows x cols
   size_t satisfied = 0, violated = 0, unknown = 0;
   std::optional<CheckRecord> closest_failure;  // failing pair with the largest margin
+  std::vector<CheckRecord> unknown_pairs;      // what better evidence may decide
 
   bool allows(size_t row, size_t col) const { return !checked || ((allowed[row * words_per_row + col / 64] >> (col % 64)) & 1U); }
 };

@@ -52,12 +52,15 @@ class Looker {
  public:
   Looker(const mjModel* model, const MotionSettings& settings, Manipulator& manipulator, Controller& controller);
   // Stands `distance` metres (horizontally) from `target`, farther for a low
-  // target (LookSettings::max_tilt), and looks at it.
-  LookOutcome look(const Eigen::Vector3d& target, double distance);
+  // target (LookSettings::max_tilt), and looks at it: from the directions
+  // `around` (radians, from the target) first, then nearest the robot's side.
+  LookOutcome look(const Eigen::Vector3d& target, double distance, const std::vector<double>& around = {});
 
  private:
-  // Stands around `target`, nearest `from`'s side first, each with the head angles that aim from it.
-  std::vector<std::pair<BasePose, HeadAngles>> stands(const Eigen::Vector3d& target, double distance, const BasePose& from);
+  // Stands around `target` in the directions `around`, then nearest
+  // `from`'s side first, each with the head angles that aim from it.
+  std::vector<std::pair<BasePose, HeadAngles>> stands(const Eigen::Vector3d& target, double distance, const BasePose& from,
+                                                      std::vector<double> around);
   std::optional<std::pair<BasePose, HeadAngles>> standAround(const Eigen::Vector3d& target, double distance, double around,
                                                              double side);
   void turnHead(const HeadAngles& angles);
