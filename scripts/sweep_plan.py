@@ -32,6 +32,9 @@ import yaml
 REPO = pathlib.Path(__file__).resolve().parent.parent
 SETUP = REPO / ".ws" / "devel" / "setup.bash"
 REFUSALS = ("GROUNDING_FAILURE", "PLANNING_FAILURE")
+# The launches running now. Each runs in a session of its own, which a signal
+# to the sweep does not reach: stopping the sweep stops them (stop_all_on_exit).
+RUNNING = set()
 
 
 def seeds_of(text):
@@ -85,10 +88,13 @@ def launch_trial(domain, variant, seed, output, timeout, launch_args=()):
     start = time.monotonic()
     with open(output / "launch.log", "w") as log:
         process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        RUNNING.add(process)
         try:
             process.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             stop(process)
+        finally:
+            RUNNING.discard(process)
     seconds = time.monotonic() - start
     try:
         return json.loads(record_path.read_text()), seconds
@@ -105,6 +111,22 @@ def stop(process):
             return
         except (ProcessLookupError, subprocess.TimeoutExpired):
             continue
+
+
+def stop_all_on_exit():
+    """On SIGTERM or SIGINT, every running launch's whole process group gets
+    SIGINT, then SIGKILL, before the sweep exits: no node outlives it."""
+    def stop_all(signum, _frame):
+        for sig in (signal.SIGINT, signal.SIGKILL):
+            for process in list(RUNNING):
+                try:
+                    os.killpg(process.pid, sig)
+                except ProcessLookupError:
+                    pass
+            time.sleep(3)
+        os._exit(128 + signum)
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, stop_all)
 
 
 def judge(variant_file, record):
@@ -187,6 +209,7 @@ def main():
     if not jobs:
         sys.exit("sweep_plan: no variant matches")
     output.mkdir(parents=True, exist_ok=True)
+    stop_all_on_exit()
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool, \
             open(output / "sweep.jsonl", "w") as lines:
