@@ -1,5 +1,6 @@
-// Perception on the rendered Workshop: what depth cannot resolve (a screw's
-// 4 mm shank, a hole) is recognised, and decides FITS_IN either way.
+// Perception on rendered scenes: what depth cannot resolve (a screw's 4 mm
+// shank, a hole) is recognised, and decides FITS_IN either way; what the
+// views cannot see whole is bounded, not measured short.
 #include <gtest/gtest.h>
 
 #include "core/test_support.h"
@@ -46,6 +47,22 @@ TEST(SceneRecognition, AScrewAndAHoleHaveTheirNominalSizesAndATooThinScrewFailsF
   ASSERT_TRUE(thin.count("screw") && thin.count("workpiece"));
   expectNominal(thin["screw"], 0.0028);
   EXPECT_EQ(fitsIn(thin["screw"], thin["workpiece"]), core::Truth::Violated);
+}
+
+// The stirrer lying in the Kitchen's bin B1: the scene cameras see it over
+// the bin's walls, which hide one end. Its length is bounded around its
+// true 20 cm, not measured short with a small sigma.
+TEST(SceneRecognition, AStirrerHalfHiddenInTheBinIsBoundedAroundItsLength) {
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k06_stirrer_in_bin", 0);
+  world.openRegion("B1");
+  const auto settings = PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  ObservationPipeline pipeline(settings, makeDetector(settings, 3));
+  std::mt19937 noise(3);
+  const auto seen = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"stirrer"});
+  ASSERT_EQ(seen.size(), 1u);
+  const core::Quantity length = *seen.front().extents.length;
+  EXPECT_GT(length.stddev, 0.01) << "one end is hidden, yet the length is " << length.value << " m";
+  EXPECT_NEAR(length.value, 0.2, 3 * length.stddev);
 }
 
 }  // namespace
