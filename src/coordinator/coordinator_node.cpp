@@ -263,8 +263,8 @@ class Coordinator {
   }
 
   static void addCheck(coordinator::RoleState& role, const std::string& object, const CheckRecord& check) {
-    auto& checks = check.result == CheckRecord::UNKNOWN ? role.unknown : role.violated;
     if (check.result == CheckRecord::SATISFIED) return;
+    auto& checks = check.result == CheckRecord::UNKNOWN ? role.unknown : role.violated;
     const bool known = std::any_of(checks.begin(), checks.end(), [&](const coordinator::UnknownCheck& c) {
       return c.object == object && c.predicate == check.predicate;
     });

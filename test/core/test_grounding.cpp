@@ -213,6 +213,27 @@ TEST(FailureReason, UnaryFailuresSayWhichPredicateAndByHowMuch) {
             std::string::npos) << outcome.reason.text();
 }
 
+TEST(FailureReason, ACandidateInNoRegionAndOnNothingIsNowhereAPlanCanReach) {
+  ObservedGraph graph = graphOf({Evidence("bowl_1", "bowl").cavity(0.18, 0.07), Evidence("bowl_2", "bowl").cavity(0.18, 0.07),
+                                 Evidence("s1", "spoon").extents(0.2, 0.02), Evidence("s2", "spoon").extents(0.2, 0.02).region(""),
+                                 Evidence("s3", "spoon").extents(0.2, 0.02).region("")});
+  graph.addRelation({kStandsOnRelation, "s3", "bowl_1"});  // on an object: it is placed
+  GroundingOutcome outcome = ground(specFromYaml(kSoupSpec), graph);
+  ASSERT_TRUE(outcome.sufficient) << outcome.reason.text();
+  const RoleCandidates& spoons = outcome.verification.roles[1];
+  EXPECT_EQ(spoons.semantic.size(), 3U);
+  EXPECT_EQ(spoons.verified.size(), 2U);
+  ASSERT_EQ(spoons.rejections.size(), 1U);
+  EXPECT_EQ(spoons.rejections[0].objects, std::vector<std::string>{"s2"});
+  EXPECT_EQ(spoons.rejections[0].predicate, kPlacedCheck);
+  outcome = ground(specFromYaml(kSoupSpec),
+                   graphOf({Evidence("bowl_1", "bowl").cavity(0.18, 0.07), Evidence("bowl_2", "bowl").cavity(0.18, 0.07),
+                            Evidence("s1", "spoon").extents(0.2, 0.02).region(""), Evidence("s2", "spoon").extents(0.2, 0.02).region("")}));
+  ASSERT_FALSE(outcome.sufficient);
+  EXPECT_NE(outcome.reason.text().find("s2: PLACED violated: seen in no region of the map and on no object"), std::string::npos)
+      << outcome.reason.text();
+}
+
 TEST(FailureReason, RelationNoPairSatisfiesNamesTheClosestPair) {
   const GroundingOutcome outcome =
       ground(specFromYaml(kSoupSpec), graphOf({Evidence("b1", "bowl").cavity(0.08, 0.05), Evidence("b2", "bowl").cavity(0.09, 0.05),

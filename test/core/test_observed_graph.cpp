@@ -49,6 +49,56 @@ TEST(ObservedGraph, UpdatesKeepObjectsAndFuseRepeatedEvidence) {
   EXPECT_TRUE(graph.findRegion("D1")->inspected);
 }
 
+ObjectEvidence tableSeen(double x, double length, double width, double stddev, double area) {
+  ObjectEvidence table = Evidence("table_1", "coffee table").region("floor");
+  table.position = {x, 0.0, 0.27};
+  table.extents = {Quantity{length, stddev}, Quantity{width, stddev}, Quantity{0.45, 0.002}};
+  table.support.area = Quantity{area, 0.002};
+  table.support.free_area = Quantity{area, 0.002};
+  return table;
+}
+
+TEST(ObservedGraph, AViewThatSeesPartOfAnObjectNeitherMovesNorShrinksIt) {
+  ObservedGraph graph;
+  graph.update({tableSeen(2.00, 1.00, 0.60, 0.002, 0.58)});
+  // Half of it hidden behind a seat: a shorter box, its centre at the part seen, a smaller top.
+  graph.update({tableSeen(2.20, 0.55, 0.60, 0.002, 0.30)});
+  const ObjectEvidence& table = *graph.findObject("table_1");
+  EXPECT_DOUBLE_EQ(table.position[0], 2.00);
+  EXPECT_DOUBLE_EQ(table.extents.length->value, 1.00);
+  EXPECT_NEAR(table.extents.width->value, 0.60, 1e-12);
+  EXPECT_DOUBLE_EQ(table.support.area->value, 0.58);
+  EXPECT_DOUBLE_EQ(table.support.free_area->value, 0.58);
+  // Seen whole where it had been seen in part, the whole view stands.
+  graph.update({tableSeen(1.80, 1.40, 0.60, 0.002, 0.80)});
+  EXPECT_DOUBLE_EQ(table.position[0], 1.80);
+  EXPECT_DOUBLE_EQ(table.extents.length->value, 1.40);
+  EXPECT_DOUBLE_EQ(table.support.area->value, 0.80);
+}
+
+TEST(ObservedGraph, ViewsThatAgreePlaceTheObjectByTheirPrecision) {
+  ObservedGraph graph;
+  graph.update({tableSeen(2.00, 1.00, 0.60, 0.002, 0.58)});
+  // A bounded view: its hidden end leaves its length, and so its centre, uncertain.
+  graph.update({tableSeen(2.10, 0.90, 0.60, 0.06, 0.58)});
+  const ObjectEvidence& table = *graph.findObject("table_1");
+  const double precise = 1 / (0.002 * 0.002 * 2), bounded = 1 / (0.06 * 0.06 * 2);
+  EXPECT_NEAR(table.position[0], (precise * 2.00 + bounded * 2.10) / (precise + bounded), 1e-9);
+  EXPECT_LT(table.position[0], 2.001);
+}
+
+TEST(ObservedGraph, PlacedMeansInARegionTheFixtureARegionIsNamedAfterOrOnAnObject) {
+  ObservedGraph graph;
+  graph.addRegion({"workbench", "surface", true, {}, true});
+  graph.update({Evidence("cup_1", "cup"), Evidence("workbench", "workbench").region(""), Evidence("tray_1", "tray").region(""),
+                Evidence("spoon_1", "spoon").region("")});
+  graph.addRelation({kStandsOnRelation, "spoon_1", "tray_1"});
+  EXPECT_TRUE(graph.isPlaced(*graph.findObject("cup_1")));
+  EXPECT_TRUE(graph.isPlaced(*graph.findObject("workbench")));
+  EXPECT_TRUE(graph.isPlaced(*graph.findObject("spoon_1")));
+  EXPECT_FALSE(graph.isPlaced(*graph.findObject("tray_1")));
+}
+
 TEST(ObservedGraph, BadGraphsNameTheField) {
   EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "cup", "score": 1.5}]})").find("objects[0].score: must lie in [0, 1]"),
             std::string::npos);

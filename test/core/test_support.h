@@ -24,13 +24,15 @@ inline TaskSpec specFromYaml(const std::string& yaml, const PredicateRegistry& p
 
 inline Quantity exact(double value) { return {value, 0.0}; }
 
-// A fluent builder for one object's evidence.
+// A fluent builder for one object's evidence, seen on the counter unless
+// another region is named.
 class Evidence {
  public:
   Evidence(const std::string& id, const std::string& label, double score = 0.9) {
     e_.id = id;
     e_.label = label;
     e_.score = score;
+    e_.region = "counter";
   }
   Evidence& extents(double length, double width, double height = 0.05) {
     e_.extents = {exact(length), exact(width), exact(height)};

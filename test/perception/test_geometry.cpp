@@ -209,12 +209,12 @@ TEST(Occlusion, AnEndBehindSomethingNearerCouldGoOnAsFarAsTheHiddenSpaceReaches)
   const ObjectGeometry stick = stickUpToTheWall();
   const SensorFrame frame = floorSeenFromAboveWithAWall(true);
   const std::vector<ViewOfObject> views{{&frame, cv::Rect(), cv::Mat()}};
-  EXPECT_NEAR(hiddenExtension(stick, {0.05, 0, 0.002}, Eigen::Vector3d::UnitX(), views, s), 0.10, 2 * s.occlusion_step);
-  EXPECT_EQ(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), views, s), 0.0);  // the floor shows past it
+  EXPECT_NEAR(hiddenExtension(stick, {0.05, 0, 0.002}, Eigen::Vector3d::UnitX(), views, MaskPastEnd::MayBeObject, s), 0.10, 2 * s.occlusion_step);
+  EXPECT_EQ(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), views, MaskPastEnd::MayBeObject, s), 0.0);  // the floor shows past it
   // A second view that sees the floor there bounds it.
   const SensorFrame clear = floorSeenFromAboveWithAWall(false);
   const std::vector<ViewOfObject> both{{&frame, cv::Rect(), cv::Mat()}, {&clear, cv::Rect(), cv::Mat()}};
-  EXPECT_EQ(hiddenExtension(stick, {0.05, 0, 0.002}, Eigen::Vector3d::UnitX(), both, s), 0.0);
+  EXPECT_EQ(hiddenExtension(stick, {0.05, 0, 0.002}, Eigen::Vector3d::UnitX(), both, MaskPastEnd::MayBeObject, s), 0.0);
 }
 
 // A stick a pixel wide whose points up to x = -0.10 fell to the filters
@@ -226,8 +226,29 @@ TEST(Occlusion, AMaskThatReachesPastTheMeasuredPointsCouldBeTheObject) {
   const cv::Rect box(60, 98, 30, 5);  // u = 200 x + 100 from x = -0.20 to -0.05
   cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
   mask.colRange(10, 30).setTo(255);  // x from -0.15
-  EXPECT_NEAR(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), {{&frame, box, mask}}, s), 0.05,
+  const std::vector<ViewOfObject> masked{{&frame, box, mask}};
+  EXPECT_NEAR(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), masked, MaskPastEnd::MayBeObject, s), 0.05,
               2 * s.occlusion_step);
+  // Across an object the mask past its points is its ragged edge over the floor.
+  EXPECT_EQ(hiddenExtension(stick, {-0.10, 0, 0.002}, -Eigen::Vector3d::UnitX(), masked, MaskPastEnd::IsItsEdge, s), 0.0);
+}
+
+// A screw seen from above whose mask, dilated by the detector, runs a pixel
+// past its sides: its width and grasp width stay as measured.
+TEST(Occlusion, AMaskRunningPastAnObjectsSidesDoesNotWidenIt) {
+  const auto s = settings().geometry;
+  ObjectGeometry screw;
+  screw.position = {0, 0, 0.002};
+  screw.extents.length = core::Quantity{0.03, 0.001};
+  screw.extents.width = core::Quantity{0.004, 0.001};
+  screw.extents.height = core::Quantity{0.004, 0.001};
+  screw.grasp_width = screw.extents.width;
+  const SensorFrame frame = floorSeenFromAboveWithAWall(false);
+  const cv::Rect box(95, 97, 10, 6);  // 5 x 3 cm around the screw: u = 200 x + 100, v = 100 - 200 y
+  const cv::Mat mask(box.size(), CV_8UC1, cv::Scalar(255));
+  boundOccludedExtents(screw, {{&frame, box, mask}}, s);
+  EXPECT_DOUBLE_EQ(screw.extents.width->value, 0.004);
+  EXPECT_DOUBLE_EQ(screw.grasp_width->value, 0.004);
 }
 
 TEST(Occlusion, AStickHalfBehindAWallIsBoundedAroundItsTrueLengthAndAWholeOneIsNot) {

@@ -1,6 +1,7 @@
 #include "grab_tamp/coordinator/closer_look.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace grab_tamp::coordinator {
 namespace {
@@ -19,8 +20,7 @@ double largestExtent(const core::ObjectEvidence& object, double unmeasured) {
 std::vector<double> acrossIfStick(const core::ObjectEvidence& object, double min_elongation) {
   const auto& e = object.extents;
   if (!e.length || !e.width || e.length->value < min_elongation * e.width->value) return {};
-  constexpr double kQuarterTurn = 1.57079632679489661923;
-  return {object.yaw + kQuarterTurn, object.yaw - kQuarterTurn};
+  return {object.yaw + M_PI_2, object.yaw - M_PI_2};
 }
 
 // The largest standard deviation of the object's measured sizes relative to the size.

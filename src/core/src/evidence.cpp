@@ -34,6 +34,76 @@ MaybeQuantity fuse(const MaybeQuantity& a, const MaybeQuantity& b) {
   return Quantity{(wa * a->value + wb * b->value) / (wa + wb), std::sqrt(1.0 / (wa + wb))};
 }
 
+namespace {
+
+// Two measurements further apart than this many combined stddevs are not of
+// the same thing seen alike.
+constexpr double kConsistentStddevs = 3.0;
+
+bool consistent(const Quantity& a, const Quantity& b) {
+  return std::abs(a.value - b.value) <= kConsistentStddevs * std::hypot(a.stddev, b.stddev);
+}
+
+// A size as a view sees it: something nearer hides part of an object, and no
+// view shows more of it than there is. Of two sizes that disagree beyond their
+// uncertainty the smaller was seen in part, and the larger stands.
+MaybeQuantity fuseSeenSize(const MaybeQuantity& a, const MaybeQuantity& b) {
+  if (a && b && !consistent(*a, *b)) return a->value >= b->value ? a : b;
+  return fuse(a, b);
+}
+
+// The spread of an object's horizontal centre: half that of its length and
+// width, whose ends place it. None without extents.
+std::optional<double> centreVariance(const Extents& e) {
+  if (!e.length || !e.width) return std::nullopt;
+  return 0.25 * (e.length->stddev * e.length->stddev + e.width->stddev * e.width->stddev);
+}
+
+bool sameFootprint(const Extents& a, const Extents& b) {
+  return consistent(*a.length, *b.length) && consistent(*a.width, *b.width);
+}
+
+double footprint(const Extents& e) { return e.length->value * e.width->value; }
+
+// Where the object stands: the more precise view's pose when both saw the
+// same footprint, weighted by precision; the larger footprint's pose when
+// one saw only part of it; the newer pose when either has no extents.
+void refinePose(ObjectEvidence& known, const ObjectEvidence& observation) {
+  const auto known_variance = centreVariance(known.extents), seen_variance = centreVariance(observation.extents);
+  if (!known_variance || !seen_variance) {
+    known.position = observation.position;
+    known.yaw = observation.yaw;
+    return;
+  }
+  if (!sameFootprint(known.extents, observation.extents)) {
+    if (footprint(observation.extents) > footprint(known.extents)) {
+      known.position = observation.position;
+      known.yaw = observation.yaw;
+    }
+    return;
+  }
+  const double known_weight = 1.0 / std::max(*known_variance, 1e-12), seen_weight = 1.0 / std::max(*seen_variance, 1e-12);
+  for (size_t axis = 0; axis < 3; ++axis)
+    known.position[axis] = (known_weight * known.position[axis] + seen_weight * observation.position[axis]) / (known_weight + seen_weight);
+  if (seen_weight > known_weight) known.yaw = observation.yaw;
+}
+
+// A top seen in part is smaller, and what stands on it is measured against
+// the part: the whole top of the view that saw the larger area stands.
+void refineSupport(SupportTop& known, const SupportTop& observation) {
+  if (known.area && observation.area && !consistent(*known.area, *observation.area)) {
+    if (observation.area->value > known.area->value) known = observation;
+    return;
+  }
+  known.height = fuse(known.height, observation.height);
+  known.length = fuse(known.length, observation.length);
+  known.width = fuse(known.width, observation.width);
+  known.area = fuse(known.area, observation.area);
+  known.free_area = fuse(known.free_area, observation.free_area);
+}
+
+}  // namespace
+
 void refineEvidence(ObjectEvidence& known, const ObjectEvidence& observation) {
   if (observation.score > known.score) {
     known.label = observation.label;
@@ -43,21 +113,16 @@ void refineEvidence(ObjectEvidence& known, const ObjectEvidence& observation) {
   for (const auto& view : observation.views) {
     if (std::find(known.views.begin(), known.views.end(), view) == known.views.end()) known.views.push_back(view);
   }
-  known.position = observation.position;
-  known.yaw = observation.yaw;
-  known.extents.length = fuse(known.extents.length, observation.extents.length);
-  known.extents.width = fuse(known.extents.width, observation.extents.width);
-  known.extents.height = fuse(known.extents.height, observation.extents.height);
-  known.cavity.opening = fuse(known.cavity.opening, observation.cavity.opening);
-  known.cavity.inner_depth = fuse(known.cavity.inner_depth, observation.cavity.inner_depth);
-  known.support.height = fuse(known.support.height, observation.support.height);
-  known.support.length = fuse(known.support.length, observation.support.length);
-  known.support.width = fuse(known.support.width, observation.support.width);
-  known.support.area = fuse(known.support.area, observation.support.area);
-  known.support.free_area = fuse(known.support.free_area, observation.support.free_area);
+  refinePose(known, observation);
+  known.extents.length = fuseSeenSize(known.extents.length, observation.extents.length);
+  known.extents.width = fuseSeenSize(known.extents.width, observation.extents.width);
+  known.extents.height = fuseSeenSize(known.extents.height, observation.extents.height);
+  known.cavity.opening = fuseSeenSize(known.cavity.opening, observation.cavity.opening);
+  known.cavity.inner_depth = fuseSeenSize(known.cavity.inner_depth, observation.cavity.inner_depth);
+  refineSupport(known.support, observation.support);
   if (!observation.tip.type.empty()) known.tip.type = observation.tip.type;
   known.tip.size = fuse(known.tip.size, observation.tip.size);
-  known.grasp_width = fuse(known.grasp_width, observation.grasp_width);
+  known.grasp_width = fuseSeenSize(known.grasp_width, observation.grasp_width);
   known.nominal_size = fuse(known.nominal_size, observation.nominal_size);
 }
 

@@ -25,6 +25,12 @@ std::vector<std::string> ObservedGraph::uninspectedRegions() const {
   return ids;
 }
 
+bool ObservedGraph::isPlaced(const ObjectEvidence& object) const {
+  return !object.region.empty() || findRegion(object.id) || std::any_of(relations_.begin(), relations_.end(), [&](const ObservedRelation& r) {
+           return r.predicate == kStandsOnRelation && r.subject == object.id;
+         });
+}
+
 Region& ObservedGraph::regionFor(const std::string& id) {
   for (auto& region : regions_) {
     if (region.id == id) return region;

@@ -69,6 +69,10 @@ class BinaryCheckMemo {
   std::unordered_map<uint64_t, CheckResult> results_;
 };
 
+CheckResult unplaced() {
+  return {Truth::Violated, -1.0, "seen in no region of the map and on no object: no action can reach it"};
+}
+
 RoleCandidates verifyRole(const Role& role, const ObservedGraph& graph, const PredicateRegistry& predicates,
                           VerificationLevel level, const VerificationSettings& settings, CheckCounts& counts) {
   RoleCandidates candidates;
@@ -80,6 +84,10 @@ RoleCandidates verifyRole(const Role& role, const ObservedGraph& graph, const Pr
     double margin = 1.0;
     bool passes = true;
     if (level != VerificationLevel::Semantic) {
+      if (!graph.isPlaced(objects[o])) {
+        candidates.rejections.push_back({kPlacedCheck, {objects[o].id}, unplaced()});
+        continue;
+      }
       for (const auto& requirement : role.requirements) {
         ++counts.unary;
         const PredicateDefinition& predicate = *predicates.find(requirement.predicate);

@@ -9,7 +9,8 @@ namespace {
 
 constexpr int kAimIterations = 6;  // fixed-point steps: the camera sits off the joints' axes
 constexpr double kTimeStep = 0.02;  // s between the head trajectory's samples
-constexpr int kWidenings = 4;       // steps out, each to where the tilt would be max_tilt if the camera sat on the pan axis
+constexpr int kWidenings = 10;      // stands tried, each kWidening farther than the last: up to 2.4 times the distance asked
+constexpr double kWidening = 1.1;
 
 int qposOf(const mjModel* model, const std::string& joint, double range[2]) {
   const int id = mj_name2id(model, mjOBJ_JOINT, joint.c_str());
@@ -94,24 +95,23 @@ std::vector<std::pair<BasePose, HeadAngles>> Looker::stands(const Eigen::Vector3
   std::vector<std::pair<BasePose, HeadAngles>> found;
   for (const double direction : around)
     for (const double side : {1.0, -1.0})
-      if (auto stand = standAround(target, distance, direction, side))
-        if (aim_.sees(stand->first, stand->second, target)) found.push_back(*stand);
+      if (auto stand = standAround(target, distance, direction, side)) found.push_back(*stand);
   return found;
 }
 
-// `distance` from the target in direction `around`, the head turned to
-// `side`; farther out where the head would tilt past max_tilt (tan(tilt)
-// falls with the distance).
+// The nearest stand `distance` or farther (in steps of kWidening) from the
+// target in direction `around`, the head turned to `side`, from which the
+// head aims at the target within max_tilt and sees it: a low target needs a
+// stand far enough for the tilt, one inside a bin a stand near enough to see
+// over its wall.
 std::optional<std::pair<BasePose, HeadAngles>> Looker::standAround(const Eigen::Vector3d& target, double distance, double around,
                                                                    double side) {
-  for (int widening = 0; widening < kWidenings; ++widening) {
-    const double facing = around + M_PI;  // from the stand towards the target
+  const double facing = around + M_PI;  // from the stand towards the target
+  for (int widening = 0; widening < kWidenings; ++widening, distance *= kWidening) {
     const BasePose stand{target.x() + distance * std::cos(around), target.y() + distance * std::sin(around),
                          std::remainder(facing - side * settings_.side_pan, 2 * M_PI)};
     const auto head = aim_.at(stand, target);
-    if (!head) return std::nullopt;
-    if (head->tilt <= settings_.max_tilt) return std::make_pair(stand, *head);
-    distance *= std::tan(head->tilt) / std::tan(settings_.max_tilt);
+    if (head && head->tilt <= settings_.max_tilt && aim_.sees(stand, *head, target)) return std::make_pair(stand, *head);
   }
   return std::nullopt;
 }

@@ -385,7 +385,8 @@ bool withinBox(const ObjectGeometry& g, const Eigen::Vector3d& point, double mar
          std::abs(point.z() - g.position[2]) <= 0.5 * g.extents.height->value + margin;
 }
 
-Sight sightOf(const ViewOfObject& view, const ObjectGeometry& object, const Eigen::Vector3d& point, const GeometrySettings& s) {
+Sight sightOf(const ViewOfObject& view, const ObjectGeometry& object, const Eigen::Vector3d& point, MaskPastEnd mask_past_end,
+              const GeometrySettings& s) {
   const SensorFrame& frame = *view.frame;
   const Eigen::Vector3d p = frame.world_from_camera.inverse() * point;
   if (p.z() <= 0) return Sight::Hidden;
@@ -401,7 +402,7 @@ Sight sightOf(const ViewOfObject& view, const ObjectGeometry& object, const Eige
   }
   const double behind = s.occlusion_step + p.z() / k.fx;  // the point rounded to its pixel
   const bool in_mask = view.box.contains({u, v}) && (view.mask.empty() || view.mask.at<uint8_t>(v - view.box.y, u - view.box.x));
-  return in_mask && depth <= p.z() + behind ? Sight::Object : Sight::Free;
+  return mask_past_end == MaskPastEnd::MayBeObject && in_mask && depth <= p.z() + behind ? Sight::Object : Sight::Free;
 }
 
 Quantity bounded(const Quantity& seen, double hidden) {
@@ -412,12 +413,12 @@ Quantity bounded(const Quantity& seen, double hidden) {
 }  // namespace
 
 double hiddenExtension(const ObjectGeometry& object, const Eigen::Vector3d& end, const Eigen::Vector3d& direction,
-                       const std::vector<ViewOfObject>& views, const GeometrySettings& s) {
+                       const std::vector<ViewOfObject>& views, MaskPastEnd mask_past_end, const GeometrySettings& s) {
   double hidden = 0;
   for (double ahead = s.occlusion_step; ahead <= s.max_hidden_extent + 1e-9; ahead += s.occlusion_step) {
     const Eigen::Vector3d point = end + ahead * direction;
     const bool seen_free = std::any_of(views.begin(), views.end(),
-                                       [&](const ViewOfObject& view) { return sightOf(view, object, point, s) == Sight::Free; });
+                                       [&](const ViewOfObject& view) { return sightOf(view, object, point, mask_past_end, s) == Sight::Free; });
     if (seen_free) break;
     hidden = ahead;
   }
@@ -428,12 +429,12 @@ void boundOccludedExtents(ObjectGeometry& g, const std::vector<ViewOfObject>& vi
   if (views.empty() || !g.extents.length || !g.extents.width || !g.extents.height) return;
   const Eigen::Vector3d centre(g.position[0], g.position[1], g.position[2]);
   const Eigen::Vector3d along(std::cos(g.yaw), std::sin(g.yaw), 0), across(-std::sin(g.yaw), std::cos(g.yaw), 0);
-  const auto hiddenBeyondEnds = [&](const Eigen::Vector3d& axis, double extent) {
-    return hiddenExtension(g, centre + 0.5 * extent * axis, axis, views, s) +
-           hiddenExtension(g, centre - 0.5 * extent * axis, -axis, views, s);
+  const auto hiddenBeyondEnds = [&](const Eigen::Vector3d& axis, double extent, MaskPastEnd mask_past_end) {
+    return hiddenExtension(g, centre + 0.5 * extent * axis, axis, views, mask_past_end, s) +
+           hiddenExtension(g, centre - 0.5 * extent * axis, -axis, views, mask_past_end, s);
   };
-  const double hidden_length = hiddenBeyondEnds(along, g.extents.length->value);
-  const double hidden_width = hiddenBeyondEnds(across, g.extents.width->value);
+  const double hidden_length = hiddenBeyondEnds(along, g.extents.length->value, MaskPastEnd::MayBeObject);
+  const double hidden_width = hiddenBeyondEnds(across, g.extents.width->value, MaskPastEnd::IsItsEdge);
   g.extents.length = bounded(*g.extents.length, hidden_length);
   g.extents.width = bounded(*g.extents.width, hidden_width);
   if (hidden_width > 0) g.grasp_width = g.extents.width;

@@ -69,7 +69,10 @@ struct ObjectEvidence {
   MaybeQuantity nominal_size;
 };
 
-// Merges a newer observation of the same object into `known`.
+// Merges a newer observation of the same object into `known`: measurements
+// that agree are fused by precision; of sizes that disagree beyond their
+// uncertainty, the larger (a view hides, it does not add), and the pose and
+// top of the view that saw the larger footprint and area.
 void refineEvidence(ObjectEvidence& known, const ObjectEvidence& observation);
 
 }  // namespace grab_tamp::core

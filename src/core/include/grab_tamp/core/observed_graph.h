@@ -38,6 +38,9 @@ class ObservedGraph {
   const ObjectEvidence* findObject(const std::string& id) const;
   const Region* findRegion(const std::string& id) const;
   std::vector<std::string> uninspectedRegions() const;
+  // In a region of the map, the fixture a region is named after (the
+  // workbench), or standing on another object: somewhere a plan can reach it.
+  bool isPlaced(const ObjectEvidence& object) const;
 
   // Adds new objects and refines known ones (matched by id); records each
   // object in its region. Increments the step counter.

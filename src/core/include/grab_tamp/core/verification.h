@@ -16,6 +16,10 @@ enum class VerificationLevel { Semantic, Unary, Binary };
 const char* levelName(VerificationLevel level);
 std::optional<VerificationLevel> parseLevel(const std::string& name);
 
+// The check, before any predicate, that a candidate stands somewhere the
+// plan can reach (ObservedGraph::isPlaced).
+inline constexpr const char* kPlacedCheck = "PLACED";
+
 struct CheckRecord {
   std::string predicate;
   std::vector<std::string> objects;

@@ -63,18 +63,23 @@ struct ViewOfObject {
   cv::Mat mask;
 };
 
+// What the object's own mask past a measured end shows: along a stick's
+// length, more of the stick, whose points a pixel wide fell to the filters;
+// across an object, the mask's ragged edge over what lies behind.
+enum class MaskPastEnd { MayBeObject, IsItsEdge };
+
 // How far past `end`, along the unit `direction`, the measured `object`
 // could go on: as long as every view shows, at each point, something nearer
 // than it by more than settings.occlusion_margin that is not the object's
-// own box (or has the point outside its image), or the object's own mask at
-// about the point's depth (the filters dropped its points there), up to
+// own box (or has the point outside its image), or, if `mask_past_end` says
+// it may be, the object's own mask at about the point's depth, up to
 // settings.max_hidden_extent. 0 when some view sees past the end.
 double hiddenExtension(const ObjectGeometry& object, const Eigen::Vector3d& end, const Eigen::Vector3d& direction,
-                       const std::vector<ViewOfObject>& views, const GeometrySettings& settings);
+                       const std::vector<ViewOfObject>& views, MaskPastEnd mask_past_end, const GeometrySettings& settings);
 
 // A length or width whose ends the views saw only up to an occluder (a
-// bin's wall, another object), or whose mask reaches past its measured
-// points, is known only to lie between what was measured and what the
+// bin's wall, another object), or a length whose mask reaches past its
+// measured points, is known only to lie between what was measured and what the
 // hidden space allows: it spans those bounds, like a floor no camera saw,
 // and so does the grasp width for a hidden width.
 void boundOccludedExtents(ObjectGeometry& geometry, const std::vector<ViewOfObject>& views, const GeometrySettings& settings);
