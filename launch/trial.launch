@@ -8,6 +8,8 @@
   <arg name="goal_text" default="Prepare and serve a coffee and a soup for each of two people." doc="the language goal"/>
   <arg name="fm_backend" default="offline" doc="offline (authored specs) or openai"/>
   <arg name="fm_specs_dir" default="specs" doc="offline backend: the folder of DOMAIN.yaml specs (relative to config/)"/>
+  <arg name="fm_endpoint" default="http://127.0.0.1:8000/v1" doc="openai backend: its chat-completions endpoint"/>
+  <arg name="fm_model" default="Qwen/Qwen3.5-9B" doc="openai backend: the model asked"/>
   <arg name="detector" default="sim" doc="sim or yolo_world"/>
   <arg name="verification_level" default="binary" doc="semantic, unary or binary"/>
   <arg name="inspection_order" default="fm" doc="fm (the FM's pi_R) or fixed (the domain's region order)"/>
@@ -38,6 +40,8 @@
   <include file="$(find grab_tamp)/launch/fm_spec.launch">
     <arg name="fm_backend" value="$(arg fm_backend)"/>
     <arg name="fm_specs_dir" value="$(arg fm_specs_dir)"/>
+    <arg name="fm_endpoint" value="$(arg fm_endpoint)"/>
+    <arg name="fm_model" value="$(arg fm_model)"/>
   </include>
   <include file="$(find grab_tamp)/launch/grounding.launch">
     <arg name="verification_level" value="$(arg verification_level)"/>

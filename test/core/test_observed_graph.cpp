@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cli_runner.h"
+#include "grab_tamp/core/text.h"
 #include "test_support.h"
 
 namespace grab_tamp::test {
@@ -172,13 +173,70 @@ TEST(GroundCli, BadInputExitsWithTwoAndAClearMessage) {
   const std::string graph = std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/kitchen_initial.json";
   CliRun run = runGroundCli("--spec " + broken + " --graph " + graph);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.all().find(broken + ": roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << run.all();
+  EXPECT_NE(run.all().find(broken + ": roles[0].cardinality: must be in [1, 32] (got 0)"), std::string::npos) << run.all();
   run = runGroundCli("--spec " + broken + " --graph g.json --level fuzzy");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.all().find("unknown level 'fuzzy'"), std::string::npos) << run.all();
   run = runGroundCli("--graph g.json");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.all().find("--spec and --graph are required"), std::string::npos) << run.all();
+}
+
+// Hostile input: each file is refused with exit 2 and a message naming it
+// and its problem, never a crash or a run without end.
+struct HostileInput {
+  std::string name, text, expected;
+};
+
+std::string aliasBomb() {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 7; ++level) {
+    const std::string below = "*a" + std::to_string(level - 1);
+    text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) text += (i ? ", " : "") + below;
+    text += "]\n";
+  }
+  return text + "roles: *a7\n";
+}
+
+TEST(GroundCli, HostileSpecsAndGraphsAreRefusedByName) {
+  const std::string spec_with = "{id: cup, categories: [cup]";
+  const std::vector<HostileInput> specs = {
+      {"not_utf8.yaml", "roles: [{id: r\xff, categories: [cup]}]\n", "not_utf8.yaml:1:15: not UTF-8 text (byte 0xFF)"},
+      {"nested.yaml", "roles: " + std::string(100, '[') + std::string(100, ']') + "\n", "nested more than 64 levels deep"},
+      {"bomb.yaml", aliasBomb(), "expands to more than 100000 nodes"},
+      {"nan.yaml", "roles: [" + spec_with + ", unary: [{predicate: OPEN_CAVITY, params: {min_opening: nan}}]}]\n",
+       "nan.yaml:1:93: 'nan' is not a finite number"},
+      {"huge.yaml", "roles: [" + spec_with + ", unary: [{predicate: OPEN_CAVITY, params: {min_opening: 1e400}}]}]\n",
+       "the number 1e400 is out of range of a double"},
+      {"id.yaml", "roles: [{id: my cup, categories: [cup]}]\n", "roles[0].id: must be a letter then letters, digits or '_'"},
+      {"many.yaml", "roles: [" + spec_with + ", cardinality: 4294967297}]\n", "roles[0].cardinality: must be in [1, 32] (got 4294967297)"},
+  };
+  const std::string graph = std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/kitchen_initial.json";
+  for (const auto& input : specs) {
+    const std::string path = ::testing::TempDir() + input.name;
+    std::ofstream(path) << input.text;
+    const CliRun run = runGroundCli("--spec " + path + " --graph " + graph);
+    EXPECT_EQ(run.exit_code, 2) << input.name << ": " << run.all();
+    EXPECT_NE(run.all().find(input.expected), std::string::npos) << input.name << ": " << run.all();
+  }
+  const std::string overflow = ::testing::TempDir() + "overflow.json";
+  std::ofstream(overflow) << R"({"objects": [], "x": 1e400})";
+  const CliRun run = runGroundCli("--spec " + std::string(GRAB_TAMP_CONFIG_DIR) + "/specs/kitchen.yaml --graph " + overflow);
+  EXPECT_EQ(run.exit_code, 2) << run.all();
+  EXPECT_NE(run.all().find(overflow + ": invalid JSON: "), std::string::npos) << run.all();
+  EXPECT_NE(run.all().find("number overflow"), std::string::npos) << run.all();
+}
+
+TEST(Text, MalformedUtf8IsFoundAtItsFirstBadByte) {
+  EXPECT_EQ(malformedUtf8At("plain ascii"), std::nullopt);
+  EXPECT_EQ(malformedUtf8At("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x8d\xb5"), std::nullopt);  // é € 🍵
+  EXPECT_EQ(malformedUtf8At("r\xff"), 1U);
+  EXPECT_EQ(malformedUtf8At("ab\xc3"), 3U);                 // a sequence cut short
+  EXPECT_EQ(malformedUtf8At("\xc0\xaf"), 0U);              // an overlong '/'
+  EXPECT_EQ(malformedUtf8At("\xed\xa0\x80"), 1U);         // a surrogate
+  EXPECT_EQ(malformedUtf8At("\xf4\x90\x80\x80"), 1U);     // past U+10FFFF
+  EXPECT_EQ(malformedUtf8At("\xe2\x82x"), 2U);
 }
 
 }  // namespace

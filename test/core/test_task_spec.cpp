@@ -89,7 +89,7 @@ relations:
 
 TEST(TaskSpec, CardinalityBelowOne) {
   const std::string errors = specErrors("roles:\n  - {id: cup, categories: [cup], cardinality: 0}");
-  EXPECT_NE(errors.find("roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("roles[0].cardinality: must be in [1, 32] (got 0)"), std::string::npos) << errors;
 }
 
 TEST(TaskSpec, DuplicateIds) {

@@ -1,9 +1,17 @@
 #include "grab_tamp/core/document.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include "grab_tamp/core/text.h"
 
 namespace grab_tamp::core {
 namespace {
@@ -13,46 +21,82 @@ const Json& emptyArray() {
   return kEmpty;
 }
 
-Json scalarToJson(const YAML::Node& node) {
-  const std::string& text = node.Scalar();
-  // A quoted scalar ("1", 'yes') stays a string; only plain scalars are typed.
-  if (node.Tag() == "!") return text;
-  if (text == "null" || text == "~" || text.empty()) return nullptr;
-  if (text == "true" || text == "True") return true;
-  if (text == "false" || text == "False") return false;
-  try {
-    size_t used = 0;
-    long long integer = std::stoll(text, &used);
-    if (used == text.size()) return integer;
-  } catch (const std::exception&) {
-  }
-  try {
-    size_t used = 0;
-    double number = std::stod(text, &used);
-    if (used == text.size()) return number;
-  } catch (const std::exception&) {
-  }
-  return text;
+// Limits that bound what a small file can make the reader build: YAML's
+// aliases repeat a node wherever they are named, so a few hundred bytes can
+// stand for billions of nodes.
+constexpr int kMaxNesting = 64;
+constexpr size_t kMaxNodes = 100000;
+
+std::string location(const std::string& source, const YAML::Mark& mark) {
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
-Json yamlToJson(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Scalar:
-      return scalarToJson(node);
-    case YAML::NodeType::Sequence: {
-      Json array = Json::array();
-      for (const auto& item : node) array.push_back(yamlToJson(item));
-      return array;
+// YAML nodes as JSON, every scalar typed as YAML 1.2's core schema would.
+class YamlToJson {
+ public:
+  explicit YamlToJson(const std::string& source) : source_(source) {}
+
+  Json operator()(const YAML::Node& node, int depth = 0) {
+    if (depth > kMaxNesting) fail(node, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    if (++nodes_ > kMaxNodes) fail(node, "expands to more than " + std::to_string(kMaxNodes) + " nodes (aliases repeated?)");
+    switch (node.Type()) {
+      case YAML::NodeType::Scalar:
+        return scalar(node);
+      case YAML::NodeType::Sequence: {
+        Json array = Json::array();
+        for (const auto& item : node) array.push_back((*this)(item, depth + 1));
+        return array;
+      }
+      case YAML::NodeType::Map: {
+        Json object = Json::object();
+        for (const auto& entry : node) object[entry.first.as<std::string>()] = (*this)(entry.second, depth + 1);
+        return object;
+      }
+      default:
+        return nullptr;
     }
-    case YAML::NodeType::Map: {
-      Json object = Json::object();
-      for (const auto& entry : node) object[entry.first.as<std::string>()] = yamlToJson(entry.second);
-      return object;
-    }
-    default:
-      return nullptr;
   }
-}
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
+    throw InputError({location(source_, node.Mark()) + ": " + problem});
+  }
+
+  Json scalar(const YAML::Node& node) const {
+    const std::string& text = node.Scalar();
+    // A quoted scalar ("1", 'yes') stays a string; only plain scalars are typed.
+    if (node.Tag() == "!") return text;
+    if (text == "null" || text == "~" || text.empty()) return nullptr;
+    if (text == "true" || text == "True") return true;
+    if (text == "false" || text == "False") return false;
+    if (const auto integer = parsed<long long>(node, [](const std::string& t, size_t* used) { return std::stoll(t, used); }))
+      return *integer;
+    if (const auto number = parsed<double>(node, [](const std::string& t, size_t* used) { return std::stod(t, used); })) {
+      if (!std::isfinite(*number)) fail(node, "'" + text + "' is not a finite number");
+      return *number;
+    }
+    return text;
+  }
+
+  // The scalar as a number when all of it is one; a number too large for its
+  // type is an error rather than a string.
+  template <typename Number, typename Parse>
+  std::optional<Number> parsed(const YAML::Node& node, Parse parse) const {
+    const std::string& text = node.Scalar();
+    try {
+      size_t used = 0;
+      const Number number = parse(text, &used);
+      if (used == text.size()) return number;
+    } catch (const std::out_of_range&) {
+      if (std::is_floating_point_v<Number>) fail(node, "the number " + text + " is out of range of a double");
+    } catch (const std::invalid_argument&) {
+    }
+    return std::nullopt;
+  }
+
+  const std::string& source_;
+  size_t nodes_ = 0;
+};
 
 bool endsWith(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -69,11 +113,20 @@ std::string readTextFile(const std::string& path) {
 }
 
 Json parseYamlText(const std::string& text, const std::string& source) {
+  if (const auto at = malformedUtf8At(text)) {
+    const auto line_start = text.rfind('\n', *at);
+    const size_t line = static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*at), '\n')) + 1;
+    const size_t column = *at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*at]));
+    throw InputError({source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not UTF-8 text (byte " + byte + ")"});
+  }
   try {
-    return yamlToJson(YAML::Load(text));
+    return YamlToJson(source)(YAML::Load(text));
+  } catch (const YAML::DeepRecursion& error) {
+    throw InputError({location(source, error.mark) + ": invalid YAML: nested too deep (" + std::to_string(error.depth()) + " levels)"});
   } catch (const YAML::Exception& error) {
-    throw InputError({source + ":" + std::to_string(error.mark.line + 1) + ":" +
-                      std::to_string(error.mark.column + 1) + ": invalid YAML: " + error.msg});
+    throw InputError({location(source, error.mark) + ": invalid YAML: " + error.msg});
   }
 }
 
@@ -82,6 +135,8 @@ Json parseJsonText(const std::string& text, const std::string& source) {
     return Json::parse(text);
   } catch (const Json::parse_error& error) {
     throw InputError({source + ": invalid JSON at byte " + std::to_string(error.byte) + ": " + error.what()});
+  } catch (const Json::exception& error) {  // out_of_range 406: a number that overflows a double
+    throw InputError({source + ": invalid JSON: " + error.what()});
   }
 }
 
@@ -144,6 +199,10 @@ std::optional<double> FieldReader::optionalNumber(const std::string& key) const 
   if (!value) return std::nullopt;
   if (!value->is_number()) {
     diagnostics_.add(childPath(path_, key), "expected a number, got " + typeName(*value));
+    return std::nullopt;
+  }
+  if (!std::isfinite(value->get<double>())) {
+    diagnostics_.add(childPath(path_, key), "expected a finite number");
     return std::nullopt;
   }
   return value->get<double>();

@@ -1,6 +1,7 @@
 #include "grab_tamp/core/task_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 
@@ -37,6 +38,17 @@ std::string instanceId(const std::string& role, int index, int cardinality) {
 std::string roleOfInstance(const std::string& instance) { return instance.substr(0, instance.rfind('#')); }
 
 namespace {
+
+// The schema's identifier, ^[A-Za-z][A-Za-z0-9_]*$, and its limits: a role's
+// instances are searched jointly, so their number bounds the search.
+constexpr size_t kMaxIdentifierLength = 64;
+constexpr int kMaxCardinality = 32;
+
+bool isIdentifier(const std::string& text) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  return !text.empty() && text.size() <= kMaxIdentifierLength && std::isalpha(static_cast<unsigned char>(text[0])) &&
+         std::all_of(text.begin(), text.end(), word);
+}
 
 class SpecParser {
  public:
@@ -75,6 +87,9 @@ class SpecParser {
       role.id = reader.requiredString("id");
       if (role.id.find('#') != std::string::npos) {
         diagnostics_.add(childPath(reader.path(), "id"), "'#' is reserved for role instances (cup#2)");
+      } else if (!role.id.empty() && !isIdentifier(role.id)) {
+        diagnostics_.add(childPath(reader.path(), "id"), "must be a letter then letters, digits or '_', at most " +
+                                                             std::to_string(kMaxIdentifierLength) + " characters");
       }
       if (!role.id.empty() && !ids.insert(role.id).second) {
         diagnostics_.add(childPath(reader.path(), "id"), "duplicate role id '" + role.id + "'");
@@ -84,11 +99,11 @@ class SpecParser {
         diagnostics_.add(childPath(reader.path(), "categories"), "at least one category is required");
       }
       const long long cardinality = reader.optionalInteger("cardinality").value_or(1);
-      if (cardinality < 1) {
-        diagnostics_.add(childPath(reader.path(), "cardinality"),
-                         "must be >= 1 (got " + std::to_string(cardinality) + ")");
+      if (cardinality < 1 || cardinality > kMaxCardinality) {
+        diagnostics_.add(childPath(reader.path(), "cardinality"), "must be in [1, " + std::to_string(kMaxCardinality) +
+                                                                      "] (got " + std::to_string(cardinality) + ")");
       }
-      role.cardinality = static_cast<int>(std::max(1LL, cardinality));
+      role.cardinality = static_cast<int>(std::clamp(cardinality, 1LL, static_cast<long long>(kMaxCardinality)));
       const Json& unary = reader.array("unary", false);
       for (size_t u = 0; u < unary.size(); ++u) {
         const std::string path = indexPath(childPath(reader.path(), "unary"), u);
