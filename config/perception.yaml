@@ -34,6 +34,7 @@ geometry:
 association:
   max_distance: 0.06          # centres closer than this (m, planar) may be one object,
   min_overlap: 0.3            #   and so may footprints sharing this much of the smaller one
+  looks_to_dismiss: 2         # looks in a row that see nothing where an object was before it is dismissed as a false detection
   # labels a detector confuses; one object may be reported under any label of its group
   compatible_labels:
     - [cup, mug]

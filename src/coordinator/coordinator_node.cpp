@@ -67,6 +67,8 @@ using Json = nlohmann::ordered_json;
 using ExecuteClient = actionlib::SimpleActionClient<ExecutePlanAction>;
 using LookClient = actionlib::SimpleActionClient<LookAction>;
 
+constexpr int kMaxLookObservations = 5;  // a look's observations, should the graph never dismiss what it misses
+
 enum class State { ProposeSpec, Observe, VerifyAndGround, Reobserve, InspectNextRegion, Plan, Execute, Done };
 
 const char* toString(State state) {
@@ -188,7 +190,8 @@ class Coordinator {
 
   struct Observation {
     size_t seen = 0;                     // objects perception reported
-    std::vector<std::string> dismissed;  // of looked_at: nothing was seen there
+    std::vector<std::string> unseen;     // of looked_at: nothing was seen there
+    std::vector<std::string> dismissed;  // of unseen: dismissed as false detections
   };
 
   // Observes through `views` (perception's default views when empty) and
@@ -208,7 +211,7 @@ class Coordinator {
     const auto updated = call<UpdateGraph>("/observed_graph/update", update);
     if (!updated.success) throw NodeError("observed_graph: " + updated.message);
     graph_ = updated.graph;
-    return {seen.objects.size(), updated.dismissed};
+    return {seen.objects.size(), updated.unseen, updated.dismissed};
   }
 
   State verifyAndGround() {
@@ -298,8 +301,7 @@ class Coordinator {
     view["stand"] = {result.stand.x, result.stand.y, result.stand.theta};
     view["head"] = {result.pan, result.tilt};
     if (result.success) {
-      const Observation seen = observeThrough({settings_.look_view}, "", look.whole_in_view ? std::vector<std::string>{look.subject}
-                                                                                          : std::vector<std::string>{});
+      const Observation seen = observeLookingAt(look);
       view["objects_seen"] = seen.seen;
       view["dismissed"] = seen.dismissed;
       if (!seen.dismissed.empty()) view["checks_after"] = dismissedChecksJson(look);
@@ -310,6 +312,20 @@ class Coordinator {
     }
     views_.push_back(view);
     return State::VerifyAndGround;
+  }
+
+  // The look view's observation. One that sees nothing of the object looked
+  // at is taken again from where the robot stands until the graph dismisses
+  // the object (it does after ~looks_to_dismiss of them in a row): a
+  // detector misses a real object now and then.
+  Observation observeLookingAt(const coordinator::Look& look) {
+    const std::vector<std::string> looked_at = look.whole_in_view ? std::vector<std::string>{look.subject} : std::vector<std::string>{};
+    Observation seen = observeThrough({settings_.look_view}, "", looked_at);
+    for (int again = 1; again < kMaxLookObservations && !seen.unseen.empty() && seen.dismissed.empty(); ++again) {
+      ROS_INFO("coordinator: REOBSERVE: nothing seen of %s; observing again", look.subject.c_str());
+      seen = observeThrough({settings_.look_view}, "", looked_at);
+    }
+    return seen;
   }
 
   LookResult lookAt(const coordinator::Look& look) {

@@ -49,6 +49,7 @@ class ObservedGraphNode {
   // Every region of the domain, open surfaces already inspected.
   void reset() {
     graph_.clear();
+    look_misses_.clear();
     for (const auto& region : domain_.regions) graph_.addRegion({region.id, region.kind, region.joint.empty(), {}, region.joint.empty()});
   }
 
@@ -71,8 +72,11 @@ class ObservedGraphNode {
       for (const auto& region : request.closed_regions)
         if (!graph_.findRegion(region)) throw core::InputError({"closed_regions: unknown region '" + region + "'"});
       const auto matched = perception::updateGraph(graph_, nodes::fromMsg(request.objects), volumes, request.inspected_region, association_);
-      response.dismissed = perception::dismissUnmatched(graph_, request.looked_at, matched);
-      for (const auto& id : response.dismissed) ROS_INFO("observed_graph: %s dismissed: a look at it saw nothing there", id.c_str());
+      const auto looked = look_misses_.record(graph_, request.looked_at, matched);
+      response.unseen = looked.unseen;
+      response.dismissed = looked.dismissed;
+      for (const auto& id : response.dismissed)
+        ROS_INFO("observed_graph: %s dismissed: %d looks at it saw nothing there", id.c_str(), association_.looks_to_dismiss);
       for (const auto& region : request.closed_regions) graph_.markClosed(region);
       response.graph = nodes::toMsg(graph_);
       response.success = true;
@@ -154,6 +158,7 @@ class ObservedGraphNode {
   std::vector<ros::ServiceServer> services_;
   std::mutex mutex_;
   core::ObservedGraph graph_;
+  perception::LookMisses look_misses_{association_.looks_to_dismiss};
 };
 
 }  // namespace

@@ -334,15 +334,26 @@ TEST(UpdateGraph, KeepsIdsAcrossStepsAssignsRegionsAndMarksTheInspectedOne) {
   EXPECT_EQ(graph.step(), 2);
 }
 
-TEST(UpdateGraph, AnObjectALookAtSawNothingOfIsDismissedWithItsPlaceInItsRegion) {
+TEST(UpdateGraph, AnObjectLooksInARowSawNothingOfIsDismissedWithItsPlaceInItsRegion) {
   const auto s = settings().association;
+  ASSERT_EQ(s.looks_to_dismiss, 2);
   const std::vector<core::RegionVolume> regions{{"countertop", {1, 0, 0.9}, 0.2, 0.8, 0.25}};
   core::ObservedGraph graph;
   graph.addRegion({"countertop", "surface", true, {}});
   updateGraph(graph, {observation("cup", 1.0, -0.6, 0.95), observation("cup", 1.0, 0.2, 0.95)}, regions, "", s);
-  // A look aimed at both sees cup_1 again, and nothing where cup_2 was.
-  const auto matched = updateGraph(graph, {observation("cup", 1.01, -0.6, 0.95)}, regions, "", s);
-  EXPECT_EQ(dismissUnmatched(graph, {"cup_1", "cup_2", "cup_9"}, matched), std::vector<std::string>{"cup_2"});
+  LookMisses misses(s.looks_to_dismiss);
+  // A look aimed at both sees cup_1 again, and nothing where cup_2 was: a miss the detector may have made.
+  auto matched = updateGraph(graph, {observation("cup", 1.01, -0.6, 0.95)}, regions, "", s);
+  auto look = misses.record(graph, {"cup_1", "cup_2", "cup_9"}, matched);
+  EXPECT_EQ(look.unseen, std::vector<std::string>{"cup_2"});
+  EXPECT_TRUE(look.dismissed.empty());
+  ASSERT_NE(graph.findObject("cup_2"), nullptr);
+  // Seen by the next look, it starts over; two looks in a row that see nothing dismiss it.
+  matched = updateGraph(graph, {observation("cup", 1.0, 0.2, 0.95)}, regions, "", s);
+  EXPECT_TRUE(misses.record(graph, {"cup_2"}, matched).unseen.empty());
+  EXPECT_TRUE(misses.record(graph, {"cup_2"}, updateGraph(graph, {}, regions, "", s)).dismissed.empty());
+  look = misses.record(graph, {"cup_2"}, updateGraph(graph, {}, regions, "", s));
+  EXPECT_EQ(look.dismissed, std::vector<std::string>{"cup_2"});
   EXPECT_EQ(graph.findObject("cup_2"), nullptr);
   ASSERT_NE(graph.findObject("cup_1"), nullptr);
   EXPECT_EQ(graph.findRegion("countertop")->contains, std::vector<std::string>{"cup_1"});

@@ -119,12 +119,21 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
   return ids;
 }
 
-std::vector<std::string> dismissUnmatched(core::ObservedGraph& graph, const std::vector<std::string>& looked_at,
-                                          const std::vector<std::string>& matched) {
-  std::vector<std::string> dismissed;
-  for (const auto& id : looked_at)
-    if (std::find(matched.begin(), matched.end(), id) == matched.end() && graph.removeObject(id)) dismissed.push_back(id);
-  return dismissed;
+LookMisses::Outcome LookMisses::record(core::ObservedGraph& graph, const std::vector<std::string>& looked_at,
+                                       const std::vector<std::string>& matched) {
+  Outcome outcome;
+  for (const auto& id : looked_at) {
+    if (std::find(matched.begin(), matched.end(), id) != matched.end() || !graph.findObject(id)) {
+      misses_.erase(id);
+      continue;
+    }
+    outcome.unseen.push_back(id);
+    if (++misses_[id] < looks_to_dismiss_) continue;
+    graph.removeObject(id);
+    misses_.erase(id);
+    outcome.dismissed.push_back(id);
+  }
+  return outcome;
 }
 
 }  // namespace grab_tamp::perception

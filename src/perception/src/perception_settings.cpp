@@ -121,9 +121,10 @@ PerceptionSettings PerceptionSettings::fromDocument(const core::Json& document, 
                "opening_percentile", "min_cavity_drop", "support_plane_tolerance", "surface_clearance", "min_support_fraction", "max_above_top_fraction",
                "support_cell", "cluster_tolerance", "min_cluster_points", "occlusion_margin", "occlusion_step", "max_hidden_extent"},
               [&](const FieldReader& r) { readGeometry(r, s.geometry); });
-  readSection(root, "association", {"max_distance", "min_overlap", "compatible_labels"}, [&](const FieldReader& r) {
+  readSection(root, "association", {"max_distance", "min_overlap", "looks_to_dismiss", "compatible_labels"}, [&](const FieldReader& r) {
     s.association.max_distance = numberInRange(r, "max_distance", 1e-3, 10);
     s.association.min_overlap = numberInRange(r, "min_overlap", 0, 1);
+    s.association.looks_to_dismiss = integerInRange(r, "looks_to_dismiss", 1, 100);
     s.association.compatible_labels = labelGroups(r);
   });
   readSection(root, "sim_detector",

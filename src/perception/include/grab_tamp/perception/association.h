@@ -3,6 +3,7 @@
 // with one rule: to merge one object's detections across the views of an
 // observation, and to match an observation with the observed graph.
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,10 +41,25 @@ std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<cor
                                      const std::vector<core::RegionVolume>& regions, const std::string& inspected_region,
                                      const AssociationSettings& settings);
 
-// Removes each object of `looked_at` that none of `matched` (updateGraph's
-// ids) is: a view aimed at it, near enough to see it whole, saw nothing
-// there, so it was a false detection. Returns the removed ids.
-std::vector<std::string> dismissUnmatched(core::ObservedGraph& graph, const std::vector<std::string>& looked_at,
-                                          const std::vector<std::string>& matched);
+// The looks that saw nothing where an object of the graph was. A view aimed
+// at an object, near enough to see it whole, that none of its observations
+// matched saw nothing there: after `looks_to_dismiss` such looks in a row the
+// object was a false detection, and is removed.
+class LookMisses {
+ public:
+  explicit LookMisses(int looks_to_dismiss) : looks_to_dismiss_(looks_to_dismiss) {}
+
+  struct Outcome {
+    std::vector<std::string> unseen;     // of looked_at: not matched by this look
+    std::vector<std::string> dismissed;  // of unseen: removed from the graph
+  };
+  // `matched` are updateGraph's ids for the look's observations.
+  Outcome record(core::ObservedGraph& graph, const std::vector<std::string>& looked_at, const std::vector<std::string>& matched);
+  void clear() { misses_.clear(); }
+
+ private:
+  int looks_to_dismiss_;
+  std::map<std::string, int> misses_;
+};
 
 }  // namespace grab_tamp::perception

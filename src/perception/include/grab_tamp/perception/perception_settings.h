@@ -38,6 +38,9 @@ struct GeometrySettings {
 struct AssociationSettings {
   double max_distance = 0.06;
   double min_overlap = 0.3;
+  // A detector misses a real object now and then (its recall is below 1):
+  // only this many looks in a row that see nothing where it was dismiss it.
+  int looks_to_dismiss = 2;
   std::vector<std::vector<std::string>> compatible_labels;
 
   // Same label, or both in one group of compatible labels.
