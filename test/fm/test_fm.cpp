@@ -110,7 +110,7 @@ TEST_F(OpenAiBackendTest, ASchemaInvalidSpecIsRepairedWithTheValidationErrorsQuo
   const SpecProposal proposal = propose();
   ASSERT_TRUE(proposal.ok()) << proposal.message;
   const std::string repair = requestBody(1).at("messages")[3].at("content");
-  EXPECT_NE(repair.find("FM reply: roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos) << repair;
+  EXPECT_NE(repair.find("FM reply: roles[0].cardinality: must be in [1, 32] (got 0)"), std::string::npos) << repair;
 }
 
 TEST_F(OpenAiBackendTest, StillInvalidAfterTheRepairIsAnInvalidReply) {

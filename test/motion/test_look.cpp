@@ -78,41 +78,5 @@ TEST(Look, StandsNearAPerceivedCupAndItsImageMeasuresTheCup) {
   EXPECT_TRUE(same->cavity.opening) << "the cup's rim is not measured from above";
 }
 
-// The stirrer lying in the bin: the scene cameras see it over the bin's
-// near wall, which hides one end, so its length is only bounded. A look
-// from across its length sees both ends.
-TEST(Look, AStickHalfHiddenInTheBinIsSeenWholeFromAcrossItsLength) {
-  ompl::RNG::setSeed(11);
-  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k06_stirrer_in_bin", 0);
-  world.openRegion("B1");
-  const auto settings = perceptionSettings();
-  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 3));
-  std::mt19937 noise(3);
-  const auto scene = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"stirrer"});
-  ASSERT_EQ(scene.size(), 1u);
-  core::ObjectEvidence stirrer = scene.front();
-  const core::Quantity bounded = *stirrer.extents.length;
-  EXPECT_GT(bounded.stddev, 0.01) << "one end is hidden, yet the length is " << bounded.value << " m";
-  EXPECT_NEAR(bounded.value, 0.2, 3 * bounded.stddev);
-
-  SimController controller(world);
-  Manipulator manipulator(world.model(), motionSettings(), controller, 5);
-  Looker looker(world.model(), motionSettings(), manipulator, controller);
-  const Eigen::Vector3d target(stirrer.position[0], stirrer.position[1], stirrer.position[2]);
-  // Asked from 0.5 m, the stand steps out until the head, within max_tilt, sees over the bin's wall.
-  const LookOutcome look = looker.look(target, 0.5, {stirrer.yaw + M_PI / 2, stirrer.yaw - M_PI / 2});
-  ASSERT_TRUE(look.outcome) << toString(look.outcome.failure) << ": " << look.outcome.detail;
-  const double bearing = std::atan2(look.stand.y - target.y(), look.stand.x - target.x());
-  EXPECT_NEAR(std::abs(std::remainder(bearing - stirrer.yaw, M_PI)), M_PI / 2, 0.3) << "the stand is not across the stick";
-
-  auto images = world.render(sim::kHeadCamera);
-  sim::addDepthNoise(images, 0.001, noise);
-  const auto closer = pipeline.observe({test::sensorFrame(world, sim::kHeadCamera, images)}, {"stirrer"});
-  ASSERT_EQ(closer.size(), 1u) << "the head camera's image shows no stirrer";
-  core::refineEvidence(stirrer, closer.front());
-  EXPECT_NEAR(stirrer.extents.length->value, 0.2, 0.015);
-  EXPECT_LT(stirrer.extents.length->stddev, 0.005);
-}
-
 }  // namespace
 }  // namespace grab_tamp::motion

@@ -83,7 +83,7 @@ TEST(GroundingNode, MalformedRequestsGetAClearMessage) {
   request.spec.relations[0].predicate = "FITS_INSIDE";
   Ground::Response response = call(request);
   EXPECT_FALSE(response.success);
-  EXPECT_NE(response.message.find("TaskSpec message: roles[0].cardinality: must be >= 1 (got 0)"), std::string::npos)
+  EXPECT_NE(response.message.find("TaskSpec message: roles[0].cardinality: must be in [1, 32] (got 0)"), std::string::npos)
       << response.message;
   EXPECT_NE(response.message.find("relations[0].predicate: unknown predicate 'FITS_INSIDE'"), std::string::npos)
       << response.message;
