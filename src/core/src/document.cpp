@@ -88,7 +88,7 @@ class YamlToJson {
       const Number number = parse(text, &used);
       if (used == text.size()) return number;
     } catch (const std::out_of_range&) {
-      if (std::is_floating_point_v<Number>) fail(node, "the number " + text + " is out of range of a double");
+      if constexpr (std::is_floating_point_v<Number>) fail(node, "the number " + text + " is out of range of a double");
     } catch (const std::invalid_argument&) {
     }
     return std::nullopt;

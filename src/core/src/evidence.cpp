@@ -69,17 +69,14 @@ double footprint(const Extents& e) { return e.length->value * e.width->value; }
 // same footprint, weighted by precision; the larger footprint's pose when
 // one saw only part of it; the newer pose when either has no extents.
 void refinePose(ObjectEvidence& known, const ObjectEvidence& observation) {
-  const auto known_variance = centreVariance(known.extents), seen_variance = centreVariance(observation.extents);
-  if (!known_variance || !seen_variance) {
+  const auto takeObservedPose = [&] {
     known.position = observation.position;
     known.yaw = observation.yaw;
-    return;
-  }
+  };
+  const auto known_variance = centreVariance(known.extents), seen_variance = centreVariance(observation.extents);
+  if (!known_variance || !seen_variance) return takeObservedPose();
   if (!sameFootprint(known.extents, observation.extents)) {
-    if (footprint(observation.extents) > footprint(known.extents)) {
-      known.position = observation.position;
-      known.yaw = observation.yaw;
-    }
+    if (footprint(observation.extents) > footprint(known.extents)) takeObservedPose();
     return;
   }
   const double known_weight = 1.0 / std::max(*known_variance, 1e-12), seen_weight = 1.0 / std::max(*seen_variance, 1e-12);
