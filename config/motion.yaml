@@ -35,7 +35,7 @@ look:                         # the closer look with the head camera (re-observa
   head_joints: [head_pan, head_tilt]
   camera: head_camera
   side_pan: 1.2               # rad the head turns off the base's heading: the arm, ahead, stays out of view
-  max_tilt: 0.9               # rad below the horizontal: steeper, the image sees the torso; low targets are looked at from farther
+  max_tilt: 1.1               # rad below the horizontal: steeper, the image sees the base; low targets are looked at from farther
   headings: 12                # directions around the target a stand is sought from, nearest the robot first
   occluder_groups: [0]        # geom groups that can hide the target from the camera: the robot and the map (objects are group 1)
   sight_margin: 0.05          # m: a line of sight hitting one of them this much short of the target is blocked

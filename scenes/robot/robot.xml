@@ -15,10 +15,12 @@
     <geom contype="0" conaffinity="0" name="wheel_bl" type="cylinder" size="0.05 0.02" pos="-0.18 0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
     <geom contype="0" conaffinity="0" name="wheel_br" type="cylinder" size="0.05 0.02" pos="-0.18 -0.2 0.05" euler="1.5708 0 0" mass="1" rgba="0.1 0.1 0.1 1"/>
     <body name="torso" pos="0 0 0.26">
-      <geom contype="2" conaffinity="1" name="torso_column" type="cylinder" size="0.09 0.4" pos="0 0 0.4" mass="15" rgba="0.85 0.85 0.88 1"/>
+      <!-- The column ends 0.2 m under the camera, and a thin neck carries the head: the camera, tilted
+           fully down to look into a bin, sees past the column's top edge. -->
+      <geom contype="2" conaffinity="1" name="torso_column" type="cylinder" size="0.09 0.35" pos="0 0 0.35" mass="15" rgba="0.85 0.85 0.88 1"/>
       <body name="head" pos="0 0 0.86">
         <joint name="head_pan" type="hinge" axis="0 0 1" damping="2" range="-1.57 1.57"/>
-        <geom contype="2" conaffinity="1" name="head_neck" type="cylinder" size="0.03 0.04" pos="0 0 0.04" mass="0.5" rgba="0.2 0.2 0.2 1"/>
+        <geom contype="2" conaffinity="1" name="head_neck" type="cylinder" size="0.025 0.105" pos="0 0 -0.055" mass="0.5" rgba="0.2 0.2 0.2 1"/>
         <body name="head_tilt_link" pos="0 0 0.1">
           <joint name="head_tilt" type="hinge" axis="0 1 0" damping="2" range="-0.8 1.2"/>
           <geom contype="2" conaffinity="1" name="head_shell" type="box" size="0.06 0.1 0.05" mass="1.2" rgba="0.85 0.85 0.88 1"/>

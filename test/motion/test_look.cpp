@@ -29,7 +29,7 @@ TEST(HeadAim, PutsTheTargetOnTheOpticalAxisAndRefusesWhatTheTiltCannotReach) {
   sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 0);
   HeadAim aim(world.model(), motionSettings());
   const BasePose base{0.2, -0.3, 0.4};
-  for (const Eigen::Vector3d target : {Eigen::Vector3d(1.2, 0.5, 0.6), Eigen::Vector3d(0.6, 0.6, 0.9), Eigen::Vector3d(0.9, -0.6, 1.4)}) {
+  for (const Eigen::Vector3d& target : {Eigen::Vector3d(1.2, 0.5, 0.6), Eigen::Vector3d(0.6, 0.6, 0.9), Eigen::Vector3d(0.9, -0.6, 1.4)}) {
     const auto angles = aim.at(base, target);
     ASSERT_TRUE(angles) << target.transpose();
     const auto [off, ahead] = offAxis(aim.cameraPose(base, *angles), target);
@@ -76,6 +76,42 @@ TEST(Look, StandsNearAPerceivedCupAndItsImageMeasuresTheCup) {
   });
   ASSERT_NE(same, closer.end()) << "the head camera's image shows no cup where the look aimed";
   EXPECT_TRUE(same->cavity.opening) << "the cup's rim is not measured from above";
+}
+
+// The stirrer lying in the bin: the scene cameras see it over the bin's
+// near wall, which hides one end, so its length is only bounded. A look
+// from across its length sees both ends.
+TEST(Look, AStickHalfHiddenInTheBinIsSeenWholeFromAcrossItsLength) {
+  ompl::RNG::setSeed(11);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k06_stirrer_in_bin", 0);
+  world.openRegion("B1");
+  const auto settings = perceptionSettings();
+  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 3));
+  std::mt19937 noise(3);
+  const auto scene = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"stirrer"});
+  ASSERT_EQ(scene.size(), 1u);
+  core::ObjectEvidence stirrer = scene.front();
+  const core::Quantity bounded = *stirrer.extents.length;
+  EXPECT_GT(bounded.stddev, 0.01) << "one end is hidden, yet the length is " << bounded.value << " m";
+  EXPECT_NEAR(bounded.value, 0.2, 3 * bounded.stddev);
+
+  SimController controller(world);
+  Manipulator manipulator(world.model(), motionSettings(), controller, 5);
+  Looker looker(world.model(), motionSettings(), manipulator, controller);
+  const Eigen::Vector3d target(stirrer.position[0], stirrer.position[1], stirrer.position[2]);
+  // Asked from 0.5 m, the stand steps out until the head, within max_tilt, sees over the bin's wall.
+  const LookOutcome look = looker.look(target, 0.5, {stirrer.yaw + M_PI / 2, stirrer.yaw - M_PI / 2});
+  ASSERT_TRUE(look.outcome) << toString(look.outcome.failure) << ": " << look.outcome.detail;
+  const double bearing = std::atan2(look.stand.y - target.y(), look.stand.x - target.x());
+  EXPECT_NEAR(std::abs(std::remainder(bearing - stirrer.yaw, M_PI)), M_PI / 2, 0.3) << "the stand is not across the stick";
+
+  auto images = world.render(sim::kHeadCamera);
+  sim::addDepthNoise(images, 0.001, noise);
+  const auto closer = pipeline.observe({test::sensorFrame(world, sim::kHeadCamera, images)}, {"stirrer"});
+  ASSERT_EQ(closer.size(), 1u) << "the head camera's image shows no stirrer";
+  core::refineEvidence(stirrer, closer.front());
+  EXPECT_NEAR(stirrer.extents.length->value, 0.2, 0.015);
+  EXPECT_LT(stirrer.extents.length->stddev, 0.005);
 }
 
 }  // namespace

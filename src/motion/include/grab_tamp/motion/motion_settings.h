@@ -45,9 +45,9 @@ struct LookSettings {
   std::vector<std::string> head_joints{"head_pan", "head_tilt"};  // pan about z, then tilt about y
   std::string camera = "head_camera";
   double side_pan = 1.2;      // rad
-  // Steeper, the lower part of the image sees the robot's own torso: a
+  // Steeper, the lower part of the image sees the robot's own base: a
   // stand for a low target is farther away than asked.
-  double max_tilt = 0.9;      // rad below the horizontal
+  double max_tilt = 1.1;      // rad below the horizontal
   int headings = 12;          // directions around the target a stand is sought from, nearest the robot first
   std::vector<int> occluder_groups{0};  // geom groups that can hide the target: the robot and the map, not the objects
   double sight_margin = 0.05;  // m: a hit this much short of the target hides it
