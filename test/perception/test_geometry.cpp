@@ -13,12 +13,15 @@ using test::ShapeSampler;
 
 constexpr double kSpacing = 0.003;
 
+// Three cameras high over the shapes, as the scene cameras are: they see into a vessel.
+const std::vector<Eigen::Vector3d> kOverhead = {{0, 0, 2.0}, {0.5, 0.5, 2.0}, {0.5, -0.5, 2.0}};
+
 PerceptionSettings settings() { return PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml"); }
 
 ObjectGeometry measured(const Cloud& raw, std::optional<double> standing_on = 0.0) {
   const auto s = settings();
   const auto cloud = filteredCloud(raw, s.geometry);
-  auto geometry = measureGeometry(*cloud, 3, kSpacing, standing_on, s.geometry);
+  auto geometry = measureGeometry(*cloud, kOverhead, kSpacing, standing_on, s.geometry);
   EXPECT_TRUE(geometry.has_value());
   return geometry.value_or(ObjectGeometry{});
 }
@@ -164,7 +167,7 @@ TEST(Geometry, TheLowestObjectPointIgnoresBackgroundPastADepthEdge) {
 TEST(Geometry, TooFewPointsGiveNoGeometry) {
   Cloud few;
   for (int i = 0; i < 5; ++i) few.push_back(pcl::PointXYZ(0.01f * i, 0, 0));
-  EXPECT_FALSE(measureGeometry(few, 1, kSpacing, std::nullopt, settings().geometry));
+  EXPECT_FALSE(measureGeometry(few, {kOverhead[0]}, kSpacing, std::nullopt, settings().geometry));
 }
 
 TEST(Geometry, MoreNoiseMeansLargerStandardDeviations) {
@@ -173,7 +176,7 @@ TEST(Geometry, MoreNoiseMeansLargerStandardDeviations) {
     s.depth_noise = noise;
     ShapeSampler sampler(kSpacing, noise, 9);
     sampler.cup(0, 0, 0.04, 0.1, 0.09, 0.004, true);
-    return measureGeometry(*filteredCloud(sampler.cloud(), s), 1, kSpacing, 0.0, s)->extents.length->stddev;
+    return measureGeometry(*filteredCloud(sampler.cloud(), s), {kOverhead[0]}, kSpacing, 0.0, s)->extents.length->stddev;
   };
   EXPECT_LT(stddev_at(0.0005), stddev_at(0.004));
 }

@@ -65,5 +65,24 @@ TEST(SceneRecognition, AStirrerHalfHiddenInTheBinIsBoundedAroundItsLength) {
   EXPECT_NEAR(length.value, 0.2, 3 * length.stddev);
 }
 
+// The screwdriver lying on the tool cabinet's shelf, seen by the front
+// camera from the side: the top band of its handle curves like the arc of
+// a rim, but what lies below that arc is the handle's near side, seen from
+// outside the circle, not through an opening. It is no vessel, and its
+// width is not widened to that circle's.
+TEST(SceneRecognition, AScrewdriverLyingOnAShelfIsNoVessel) {
+  const auto settings = PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  for (const int seed : {0, 2}) {
+    sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "workshop", "w05_screw_choice", seed);
+    world.openRegion("tool_cabinet");
+    ObservationPipeline pipeline(settings, makeDetector(settings, 3));
+    std::mt19937 noise(3);
+    const auto seen = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"screwdriver"});
+    ASSERT_EQ(seen.size(), 1u) << "seed " << seed;
+    EXPECT_FALSE(seen.front().cavity.opening) << "seed " << seed << ": a rim " << seen.front().cavity.opening->value << " m wide";
+    EXPECT_LT(seen.front().grasp_width->value, 0.05) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace grab_tamp::perception

@@ -128,11 +128,25 @@ Quantity boundedDepth(double seen_drop, double object_height, const Uncertainty&
   return {0.5 * (seen_drop + object_height), 0.5 * (object_height - seen_drop) / kBoundsAtStddevs};
 }
 
+// Whether some camera's line of sight to `p` crosses the height `top`
+// within `radius` of the rim's centre: whether `p` is seen through the
+// opening. The near side of a lying handle, whose top band's arc fits a
+// rim, is seen from outside that circle.
+bool seenThroughOpening(const pcl::PointXYZ& p, const std::vector<Eigen::Vector3d>& viewpoints, const Circle& rim, double top,
+                        double radius) {
+  return std::any_of(viewpoints.begin(), viewpoints.end(), [&](const Eigen::Vector3d& eye) {
+    if (eye.z() <= top) return false;
+    const double t = (top - p.z) / (eye.z() - p.z);  // from the point towards the eye
+    return std::hypot(p.x + t * (eye.x() - p.x) - rim.x, p.y + t * (eye.y() - p.y) - rim.y) < radius;
+  });
+}
+
 // An open cavity: a ring of points at the top (the rim) and, inside the
-// ring's middle radius, points clearly lower: the inner walls seen through
-// the opening and, if some camera looks in steeply enough, the floor. The
-// top of a solid object fills its ring's middle at the top instead.
-void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertainty& u, ObjectGeometry& g) {
+// ring's middle radius, points clearly lower that a camera saw through the
+// ring: the inner walls and, if some camera looks in steeply enough, the
+// floor. The top of a solid object fills its ring's middle at the top instead.
+void measureCavity(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewpoints, const GeometrySettings& s,
+                   const Uncertainty& u, ObjectGeometry& g) {
   const double top = g.position[2] + 0.5 * g.extents.height->value;
   std::vector<cv::Point2f> rim;
   for (const auto& p : cloud)
@@ -151,7 +165,7 @@ void measureCavity(const Cloud& cloud, const GeometrySettings& s, const Uncertai
   for (const auto& p : cloud) {
     if (radius_of(p) >= middle) continue;
     if (p.z > top - s.rim_band && radius_of(p) < 0.8 * inner_radius) ++top_inside;
-    if (p.z < top - s.rim_band) below_inside.push_back(p.z);
+    if (p.z < top - s.rim_band && seenThroughOpening(p, viewpoints, *circle, top, middle)) below_inside.push_back(p.z);
   }
   if (below_inside.size() < kMinCavityPoints || top_inside > below_inside.size()) return;
   const double lowest = quantile(below_inside, kLowestQuantile);
@@ -440,7 +454,7 @@ void boundOccludedExtents(ObjectGeometry& g, const std::vector<ViewOfObject>& vi
   if (hidden_width > 0) g.grasp_width = g.extents.width;
 }
 
-std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
+std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewpoints, double pixel_size,
                                               std::optional<double> standing_on, const GeometrySettings& settings) {
   if (cloud.size() < static_cast<size_t>(std::max(settings.min_points, 3))) return std::nullopt;
   const Cloud object = withoutWhatStandsOnTop(cloud, settings);
@@ -448,10 +462,10 @@ std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, dou
   g.points = object.size();
   const double edge = std::sqrt(settings.depth_noise * settings.depth_noise + pixel_size * pixel_size / 12.0 +
                                 settings.voxel_leaf * settings.voxel_leaf / 12.0) /
-                      std::sqrt(std::max(views, 1));
+                      std::sqrt(std::max<double>(viewpoints.size(), 1));
   const Uncertainty uncertainty{edge};
   measureBox(object, standing_on, settings, uncertainty, g);
-  measureCavity(object, settings, uncertainty, g);
+  measureCavity(object, viewpoints, settings, uncertainty, g);
   measureSupport(object, settings, uncertainty, g);
   return g;
 }

@@ -93,8 +93,10 @@ bool cutByBorder(const cv::Rect& box, const SensorFrame& frame, int margin) {
 
 std::optional<core::ObjectEvidence> measured(const MergedObject& object, const GeometrySettings& g) {
   const Cloud::Ptr cloud = filteredCloud(*object.cloud, g);
-  auto geometry = measureGeometry(*cloud, static_cast<int>(object.views.size()), object.pixel_size,
-                                        median(object.surface_heights), g);
+  std::vector<Eigen::Vector3d> viewpoints;
+  for (const ViewOfObject& view : object.seen_in) viewpoints.push_back(view.frame->world_from_camera.translation());
+  auto geometry = measureGeometry(*cloud, viewpoints, object.pixel_size,
+                                 median(object.surface_heights), g);
   if (!geometry) return std::nullopt;
   boundOccludedExtents(*geometry, object.seen_in, g);
   return evidenceOf(object, *geometry);

@@ -47,12 +47,13 @@ struct ObjectGeometry {
   size_t points = 0;
 };
 
-// Measures a filtered world-frame cloud seen from `views` cameras whose
-// coarsest pixel footprint at the object was `pixel_size` metres. The
-// height of the surface it stands on, when known and just below its lowest
-// points, is its bottom: the lowest points of a side wall are often hidden.
-// Returns nullopt when fewer than settings.min_points remain.
-std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, int views, double pixel_size,
+// Measures a filtered world-frame cloud seen from cameras at `viewpoints`
+// (world frame) whose coarsest pixel footprint at the object was
+// `pixel_size` metres. The height of the surface it stands on, when known
+// and just below its lowest points, is its bottom: the lowest points of a
+// side wall are often hidden. Returns nullopt when fewer than
+// settings.min_points remain.
+std::optional<ObjectGeometry> measureGeometry(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewpoints, double pixel_size,
                                               std::optional<double> standing_on, const GeometrySettings& settings);
 
 // One view an object was seen in: the frame and the object's mask there
