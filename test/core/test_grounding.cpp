@@ -234,6 +234,38 @@ TEST(FailureReason, ACandidateInNoRegionAndOnNothingIsNowhereAPlanCanReach) {
       << outcome.reason.text();
 }
 
+// The Workshop's w10: the only screw's grasp width is unknown at the
+// camera's resolution, but it is too thin for the hole whatever it
+// measures. The reason names FITS_IN, which no closer look changes.
+TEST(FailureReason, ACandidateAnyRelationRefutesIsNamedForItNotForItsUnknownCheck) {
+  const TaskSpec spec = specFromYaml(R"(
+roles:
+  - {id: screw, categories: [screw], unary: [GRASPABLE]}
+  - {id: workpiece, categories: [workpiece]}
+relations:
+  - {role_a: screw, role_b: workpiece, predicate: FITS_IN}
+)");
+  ObjectEvidence screw = Evidence("screw_1", "screw").nominalSize(0.0028);
+  screw.grasp_width = Quantity{0.003, 0.0012};
+  const ObjectEvidence workpiece = Evidence("workpiece_1", "workpiece").nominalSize(0.0045);
+  GroundingOutcome outcome = ground(spec, graphOf({screw, workpiece}));
+  ASSERT_FALSE(outcome.sufficient);
+  ASSERT_EQ(outcome.verification.roles[0].rejections.size(), 1U);
+  const CheckRecord& rejection = outcome.verification.roles[0].rejections[0];
+  EXPECT_EQ(rejection.predicate, "FITS_IN");
+  EXPECT_EQ(rejection.result.truth, Truth::Violated);
+  EXPECT_EQ(rejection.objects, (std::vector<std::string>{"screw_1", "workpiece_1"}));
+  EXPECT_NE(outcome.reason.text().find("screw_1 with workpiece_1: FITS_IN violated"), std::string::npos) << outcome.reason.text();
+  EXPECT_NE(outcome.reason.text().find("its GRASPABLE is unknown"), std::string::npos) << outcome.reason.text();
+
+  ObjectEvidence fitting = Evidence("screw_1", "screw").nominalSize(0.004);  // fits: its unknown check stands
+  fitting.grasp_width = screw.grasp_width;
+  outcome = ground(spec, graphOf({fitting, workpiece}));
+  ASSERT_EQ(outcome.verification.roles[0].rejections.size(), 1U);
+  EXPECT_EQ(outcome.verification.roles[0].rejections[0].predicate, "GRASPABLE");
+  EXPECT_EQ(outcome.verification.roles[0].rejections[0].result.truth, Truth::Unknown);
+}
+
 TEST(FailureReason, RelationNoPairSatisfiesNamesTheClosestPair) {
   const GroundingOutcome outcome =
       ground(specFromYaml(kSoupSpec), graphOf({Evidence("b1", "bowl").cavity(0.08, 0.05), Evidence("b2", "bowl").cavity(0.09, 0.05),

@@ -88,9 +88,9 @@ void explainUnary(const GroundingProblem& problem, FailureReason& reason) {
     const RoleCandidates& candidates = problem.verification.roles[r];
     if (candidates.semantic.empty() || !candidates.verified.empty()) continue;
     std::string text = "role '" + problem.spec.roles[r].id + "': all " + std::to_string(candidates.semantic.size()) +
-                       " semantic candidates fail a unary check:";
+                       " semantic candidates fail a unary check, or a relation whatever it would measure:";
     for (const auto& rejection : candidates.rejections) {
-      text += "\n  - " + rejection.objects.front() + ": " + rejection.predicate + " " +
+      text += "\n  - " + joined(rejection.objects, " with ") + ": " + rejection.predicate + " " +
               truthName(rejection.result.truth) + ": " + rejection.result.detail;
     }
     reason.items.push_back({ReasonKind::UnaryCheckFailed, {problem.spec.roles[r].id}, text});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 namespace grab_tamp::core {
@@ -148,6 +149,50 @@ RelationTable verifyRelation(const Relation& relation, const RoleCandidates& a, 
   return table;
 }
 
+// The relation that refutes `object` of role `role` whatever its unknown
+// unary check would measure: one it takes part in that is violated with
+// every verified candidate of the other role. No closer look at the
+// object can change that.
+std::optional<CheckRecord> refutation(const TaskSpec& spec, const ObservedGraph& graph, const PredicateRegistry& predicates,
+                                      BinaryCheckMemo& memo, const Verification& verification, size_t role, int object) {
+  const auto& objects = graph.objects();
+  for (const Relation& relation : spec.relations) {
+    const bool as_a = relation.role_a == spec.roles[role].id, as_b = relation.role_b == spec.roles[role].id;
+    if (as_a == as_b) continue;  // not its relation, or one within the role
+    const RoleCandidates& others = verification.roles[spec.roleIndex(as_a ? relation.role_b : relation.role_a)];
+    if (others.verified.empty()) continue;
+    const PredicateDefinition& predicate = *predicates.find(relation.predicate);
+    const Params params = predicates.thresholds(predicate.name, relation.params);
+    const uint64_t signature = memo.signature(predicate.name, params);
+    std::optional<CheckRecord> closest;
+    for (const int other : others.verified) {
+      const int a = as_a ? object : other, b = as_a ? other : object;
+      const CheckResult& result = memo.evaluate(signature, predicate, params, a, b);
+      if (result.truth != Truth::Violated) {
+        closest.reset();
+        break;
+      }
+      if (!closest || result.margin > closest->result.margin) closest = CheckRecord{predicate.name, {objects[a].id, objects[b].id}, result};
+    }
+    if (closest) return closest;
+  }
+  return std::nullopt;
+}
+
+void refuteUnknownCandidates(const TaskSpec& spec, const ObservedGraph& graph, const PredicateRegistry& predicates,
+                             BinaryCheckMemo& memo, Verification& verification) {
+  const auto& objects = graph.objects();
+  for (size_t r = 0; r < spec.roles.size(); ++r)
+    for (CheckRecord& rejection : verification.roles[r].rejections) {
+      if (rejection.result.truth != Truth::Unknown) continue;
+      const auto object = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.id == rejection.objects.front(); });
+      auto refuted = refutation(spec, graph, predicates, memo, verification, r, static_cast<int>(object - objects.begin()));
+      if (!refuted) continue;
+      refuted->result.detail += " (its " + rejection.predicate + " is unknown: " + rejection.result.detail + ")";
+      rejection = std::move(*refuted);
+    }
+}
+
 }  // namespace
 
 int RoleCandidates::positionOf(int object) const {
@@ -175,6 +220,7 @@ Verification verifyCandidates(const TaskSpec& spec, const ObservedGraph& graph, 
                                                     verification.roles[spec.roleIndex(relation.role_b)], graph,
                                                     predicates, memo, checked));
   }
+  if (checked) refuteUnknownCandidates(spec, graph, predicates, memo, verification);
   return verification;
 }
 

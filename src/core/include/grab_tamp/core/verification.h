@@ -30,7 +30,11 @@ struct RoleCandidates {
   std::vector<int> semantic;            // object indices that pass the semantic check
   std::vector<int> verified;            // ... and every unary requirement checked at this level
   std::vector<double> verified_margin;  // per verified object: smallest unary margin (1 when none)
-  std::vector<CheckRecord> rejections;  // failed unary checks (violated or unknown)
+  // Failed unary checks (violated or unknown); at the binary level, an
+  // unknown one is replaced by the relation that refutes the candidate
+  // whatever it measures, if one does (violated with every verified
+  // candidate of the other role).
+  std::vector<CheckRecord> rejections;
 
   int positionOf(int object) const;     // index into `verified`, -1 when not verified
 };
