@@ -25,6 +25,7 @@ constexpr size_t kMinSupportPoints = 10;
 constexpr double kSpanningShare = 0.8;  // of the box's length and width, for a top that holds few of the points
 constexpr size_t kMinCavityPoints = 5;
 constexpr double kMinRimRatio = 0.5;  // of a rim's inner radius to its outer one; a vessel's wall is thin
+constexpr double kThinArcRatio = 0.85;  // ... of a lip seen alone, at a shallow angle, over its wall
 constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
 constexpr double kBoundsAtStddevs = 2.0;  // a quantity known only within bounds spans them at this many stddevs
 
@@ -142,9 +143,13 @@ bool seenThroughOpening(const pcl::PointXYZ& p, const std::vector<Eigen::Vector3
 }
 
 // An open cavity: a ring of points at the top (the rim) and, inside the
-// ring's middle radius, points clearly lower that a camera saw through the
-// ring: the inner walls and, if some camera looks in steeply enough, the
-// floor. The top of a solid object fills its ring's middle at the top instead.
+// ring's middle radius, points clearly lower: the inner walls and, if some
+// camera looks in steeply enough, the floor. Either some of them were seen
+// through the ring, which proves the opening, or the ring is a thin arc:
+// at a shallow angle a vessel shows only its near lip over the wall below
+// it, while the top band of a lying handle, whose arc may fit a rim too,
+// is a broad strip seen from outside the circle. The top of a solid object
+// fills its ring's middle at the top instead.
 void measureCavity(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewpoints, const GeometrySettings& s,
                    const Uncertainty& u, ObjectGeometry& g) {
   const double top = g.position[2] + 0.5 * g.extents.height->value;
@@ -160,14 +165,17 @@ void measureCavity(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewp
   const double outer_radius = quantile(radial, 1.0 - s.opening_percentile);
   const double middle = 0.5 * (inner_radius + outer_radius);
   if (inner_radius <= 0 || inner_radius < kMinRimRatio * outer_radius) return;  // no ring, or a filled top
-  size_t top_inside = 0;
+  size_t top_inside = 0, through_opening = 0;
   std::vector<double> below_inside;
   for (const auto& p : cloud) {
     if (radius_of(p) >= middle) continue;
     if (p.z > top - s.rim_band && radius_of(p) < 0.8 * inner_radius) ++top_inside;
-    if (p.z < top - s.rim_band && seenThroughOpening(p, viewpoints, *circle, top, middle)) below_inside.push_back(p.z);
+    if (p.z >= top - s.rim_band) continue;
+    below_inside.push_back(p.z);
+    if (seenThroughOpening(p, viewpoints, *circle, top, middle)) ++through_opening;
   }
-  if (below_inside.size() < kMinCavityPoints || top_inside > below_inside.size()) return;
+  const bool opening_seen = through_opening >= kMinCavityPoints || inner_radius >= kThinArcRatio * outer_radius;
+  if (!opening_seen || below_inside.size() < kMinCavityPoints || top_inside > below_inside.size()) return;
   const double lowest = quantile(below_inside, kLowestQuantile);
   const double depth = top - lowest;
   if (depth < s.min_cavity_drop) return;
