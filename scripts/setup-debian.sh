@@ -26,7 +26,7 @@ PACKAGES=(
   # headless rendering
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri xvfb xauth
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev python3-onnx python3-numpy python3-yaml imagemagick
+  libgtest-dev libgmock-dev libbenchmark-dev python3-onnx python3-numpy python3-yaml imagemagick time
 )
 
 apt_retry() {

@@ -7,6 +7,8 @@ for bench in bench_grounding bench_planner bench_sim; do
   "$repo/.ws/devel/lib/grab_tamp/$bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_display_aggregates_only=true "$@"
 done
+# The planner's time limit on tasks too large to solve.
+"$repo/scripts/bench/planner_limits.sh"
 # Perception against ground truth: Markdown tables of errors, precision/recall and time.
 "$repo/.ws/devel/lib/grab_tamp/bench_perception" 2>/dev/null
 # Arm planning over 100 random reachable targets in the Kitchen.

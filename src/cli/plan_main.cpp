@@ -3,6 +3,7 @@
 // checks a given plan instead.
 // Exit codes: 0 solved (or valid), 1 proven unsolvable (or invalid),
 // 2 bad input, 3 a limit was reached.
+#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -73,7 +74,8 @@ double parseNonNegative(const std::string& text, const char* option) {
     value = std::stod(text, &used);
   } catch (const std::exception&) {
   }
-  if (used != text.size() || value < 0) throw std::invalid_argument(std::string(option) + ": expected a number >= 0, got '" + text + "'");
+  if (used != text.size() || !std::isfinite(value) || value < 0)
+    throw std::invalid_argument(std::string(option) + ": expected a finite number >= 0, got '" + text + "'");
   return value;
 }
 

@@ -2,6 +2,7 @@
 // stdout in IPC format, statistics on stderr, exit codes 0/1/2/3.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 
 #include "classic_problems.h"
@@ -56,6 +57,19 @@ TEST(PlanCli, LimitReachedExitsWithThree) {
   EXPECT_NE(run.out.find("stopped at its expansions limit after 100 expansions"), std::string::npos) << run.out;
 }
 
+// 200 balls: each state has hundreds of successors, each an LM-cut
+// evaluation over 1,600 operators. The limit is checked at every one.
+TEST(PlanCli, ATimeLimitBindsWithinASecondOnATaskTooLargeToSolve) {
+  const std::string problem = ::testing::TempDir() + "gripper-200.pddl";
+  std::ofstream(problem) << gripperProblem(200);
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun run = plan(pddlPath("gripper-domain") + " " + problem + " --time-limit 1");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(run.exit_code, 3) << run.all();
+  EXPECT_NE(run.out.find("stopped at its time limit"), std::string::npos) << run.out;
+  EXPECT_LT(seconds, 5.0) << "a 1 s limit did not bind";
+}
+
 TEST(PlanCli, BadInputExitsWithTwoAndSaysWhy) {
   CliRun run = plan(pddlPath("gripper-domain"));
   EXPECT_EQ(run.exit_code, 2);
@@ -68,7 +82,12 @@ TEST(PlanCli, BadInputExitsWithTwoAndSaysWhy) {
   EXPECT_NE(run.err.find("unknown search 'dfs'"), std::string::npos) << run.err;
   run = plan(classic("gripper-domain", "gripper-4") + " --time-limit soon");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("--time-limit: expected a number >= 0, got 'soon'"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("--time-limit: expected a finite number >= 0, got 'soon'"), std::string::npos) << run.err;
+  for (const char* endless : {"nan", "inf"}) {
+    run = plan(classic("gripper-domain", "gripper-4") + " --time-limit " + endless);
+    EXPECT_EQ(run.exit_code, 2) << endless;
+    EXPECT_NE(run.err.find("--time-limit: expected a finite number >= 0, got '" + std::string(endless) + "'"), std::string::npos) << run.err;
+  }
   const std::string broken = ::testing::TempDir() + "broken.pddl";
   std::ofstream(broken) << "(define (problem p) (:domain gripper) (:objects r - room) (:init (at-robby r)) (:goal (at-robby q)))";
   run = plan(pddlPath("gripper-domain") + " " + broken);

@@ -3,6 +3,8 @@
 // valid one, and all of them prove the unsolvable problems unsolvable.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "classic_problems.h"
 #include "grab_tamp/planning/grounder.h"
 #include "planning_support.h"
@@ -175,6 +177,26 @@ TEST(Grounder, CompilesNegativePreconditionsIntoComplementFacts) {
                                  [](const Operator& op) { return op.name == "(pick-up a)"; });
   ASSERT_NE(pick, task.operators.end());
   EXPECT_TRUE(std::count(pick->del.begin(), pick->del.end(), fact)) << "picking a up deletes it";
+}
+
+// An action of nine parameters over ten objects has 10^9 bindings: the
+// time limit ends the grounding, which no search limit would reach.
+TEST(Grounder, TheTimeLimitEndsAGroundingThatWouldNotEnd) {
+  const Domain domain = parseDomain(R"((define (domain wide) (:requirements :strips :typing) (:types thing)
+    (:predicates (marked ?a - thing ?b - thing ?c - thing))
+    (:action mark :parameters (?a ?b ?c ?d ?e ?f ?g ?h ?i - thing) :precondition (and) :effect (marked ?a ?b ?c))))",
+                                    "wide.pddl");
+  const Problem problem = parseProblem(R"((define (problem p) (:domain wide) (:objects t0 t1 t2 t3 t4 t5 t6 t7 t8 t9 - thing)
+    (:init) (:goal (marked t0 t1 t2))))",
+                                       "p.pddl", domain);
+  PlannerSettings settings = settingsFor(SearchAlgorithm::AStar, "lmcut");
+  settings.limits.time_limit = 0.5;
+  const auto start = std::chrono::steady_clock::now();
+  const PlanOutcome outcome = solve(domain, problem, settings);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(outcome.status, SearchStatus::LimitReached);
+  ASSERT_TRUE(outcome.reason);
+  EXPECT_NE(outcome.reason->text.find("time limit reached while grounding"), std::string::npos) << outcome.reason->text;
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ struct CompiledAction {
 
 class Grounder {
  public:
-  Grounder(const Domain& domain, const Problem& problem) : domain_(domain), problem_(problem) {
+  Grounder(const Domain& domain, const Problem& problem, const Deadline& deadline = Deadline())
+      : domain_(domain), problem_(problem), deadline_(deadline) {
     objects_ = allObjects(domain, problem);
     for (size_t i = 0; i < objects_.size(); ++i) object_index_[objects_[i].name] = static_cast<int>(i);
     for (size_t i = 0; i < domain.predicates.size(); ++i) predicate_index_[domain.predicates[i].name] = static_cast<int>(i);
@@ -136,6 +137,7 @@ class Grounder {
     const CompiledAction& action = actions_[a];
     if (depth == binding.size()) return record(a, binding, grew);
     for (int object : action.candidates[depth]) {
+      if (deadline_.passed()) throw DeadlinePassed("grounding");
       binding[depth] = object;
       bool ok = true;
       for (int check : action.checks_at_depth[depth]) {
@@ -326,6 +328,7 @@ class Grounder {
 
   const Domain& domain_;
   const Problem& problem_;
+  const Deadline deadline_;
   std::vector<TypedName> objects_;
   std::unordered_map<std::string, int> object_index_;
   std::unordered_map<std::string, int> predicate_index_;
@@ -339,8 +342,8 @@ class Grounder {
 
 }  // namespace
 
-Task groundTask(const Domain& domain, const Problem& problem) {
-  Grounder grounder(domain, problem);
+Task groundTask(const Domain& domain, const Problem& problem, const Deadline& deadline) {
+  Grounder grounder(domain, problem, deadline);
   grounder.explore();
   return grounder.buildTask();
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "grab_tamp/planning/grounder.h"
@@ -53,13 +54,24 @@ std::string PlannerSettings::problem() const {
 PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSettings& settings) {
   if (const std::string why = settings.problem(); !why.empty()) throw std::invalid_argument(why);
   PlanOutcome outcome;
+  const Deadline deadline(settings.limits.time_limit);
   const auto start = std::chrono::steady_clock::now();
-  const Task task = groundTask(domain, problem);
+  std::optional<Task> grounded;
+  try {
+    grounded = groundTask(domain, problem, deadline);
+  } catch (const DeadlinePassed& passed) {
+    outcome.status = SearchStatus::LimitReached;
+    outcome.reason = PlanningFailureReason{PlanningFailureKind::LimitReached, {}, {},
+                                           std::string("The planner stopped at its ") + passed.what() +
+                                               "; the task was not proven unsolvable.\n"};
+    return outcome;
+  }
+  const Task& task = *grounded;
   outcome.ground_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.facts = task.facts.size();
   outcome.operators = task.operators.size();
   auto heuristic = makeHeuristic(settings.heuristic, task);
-  const SearchResult result = runSearch(task, settings.algorithm, *heuristic, settings.limits, settings.pruning);
+  const SearchResult result = runSearch(task, settings.algorithm, *heuristic, settings.limits, settings.pruning, deadline);
   outcome.status = result.status;
   outcome.stats = result.stats;
   if (result.status != SearchStatus::Solved) {

@@ -65,11 +65,12 @@ struct SearchNode {
 class BestFirstSearch {
  public:
   BestFirstSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
-                  const PruningSettings& pruning)
+                  const PruningSettings& pruning, const Deadline& deadline)
       : task_(task),
         algorithm_(algorithm),
         heuristic_(heuristic),
         limits_(limits),
+        deadline_(deadline),
         successors_(task),
         pruning_(pruning),
         stubborn_sets_(pruning.method == Pruning::StubbornSets ? std::make_unique<StubbornSets>(task) : nullptr),
@@ -79,14 +80,14 @@ class BestFirstSearch {
   SearchResult run() {
     const auto start = Clock::now();
     SearchResult result;
-    if (task_.unreachable_goals.empty()) result.status = search(result, start);
+    if (task_.unreachable_goals.empty()) result.status = search(result);
     result.stats = stats_;
     result.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   }
 
  private:
-  SearchStatus search(SearchResult& result, Clock::time_point start) {
+  SearchStatus search(SearchResult& result) {
     const std::vector<Word> init = packState(task_.init, task_.numFacts());
     const StateId root = registry_.insert(init.data()).first;
     nodes_.emplace_back();
@@ -102,12 +103,18 @@ class BestFirstSearch {
         result.plan = extractPlan(id);
         return SearchStatus::Solved;
       }
-      if (limitReached(start, result.limit)) return SearchStatus::LimitReached;
+      if (limitReached(result.limit)) return SearchStatus::LimitReached;
       nodes_[id].closed = true;
       ++stats_.expanded;
       successors_.applicable(registry_.get(id), applicable);
       prune(id, applicable);
-      for (OperatorId op : applicable) generate(id, op);
+      for (OperatorId op : applicable) {
+        if (deadline_.passed()) {  // one state's heuristic may take milliseconds, a state hundreds of successors
+          result.limit = "time";
+          return SearchStatus::LimitReached;
+        }
+        generate(id, op);
+      }
     }
     return SearchStatus::Unsolvable;
   }
@@ -157,14 +164,12 @@ class BestFirstSearch {
     else open_.push(node.h, 0, id);
   }
 
-  bool limitReached(Clock::time_point start, std::string& which) const {
+  bool limitReached(std::string& which) const {
     if (limits_.max_expansions && stats_.expanded >= limits_.max_expansions) {
       which = "expansions";
       return true;
     }
-    constexpr uint64_t kClockInterval = 256;
-    if (limits_.time_limit > 0 && stats_.expanded % kClockInterval == 0 &&
-        std::chrono::duration<double>(Clock::now() - start).count() > limits_.time_limit) {
+    if (deadline_.passed()) {
       which = "time";
       return true;
     }
@@ -182,6 +187,7 @@ class BestFirstSearch {
   SearchAlgorithm algorithm_;
   Heuristic& heuristic_;
   SearchLimits limits_;
+  Deadline deadline_;
   SuccessorGenerator successors_;
   PruningSettings pruning_;
   std::unique_ptr<StubbornSets> stubborn_sets_;
@@ -221,7 +227,12 @@ const char* toString(SearchStatus status) {
 
 SearchResult runSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
                        const PruningSettings& pruning) {
-  return BestFirstSearch(task, algorithm, heuristic, limits, pruning).run();
+  return runSearch(task, algorithm, heuristic, limits, pruning, Deadline(limits.time_limit));
+}
+
+SearchResult runSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
+                       const PruningSettings& pruning, const Deadline& deadline) {
+  return BestFirstSearch(task, algorithm, heuristic, limits, pruning, deadline).run();
 }
 
 }  // namespace grab_tamp::planning

@@ -3,38 +3,45 @@
 #include <algorithm>
 
 namespace grab_tamp::planning {
-namespace {
 
-bool intersects(const std::vector<FactId>& a, const std::vector<FactId>& b) {  // both sorted
-  for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
-    if (a[i] == b[j]) return true;
-    a[i] < b[j] ? ++i : ++j;
-  }
-  return false;
-}
-
-// One disables the other (deletes its precondition) or they conflict
-// (one deletes what the other adds).
-bool interfere(const Operator& a, const Operator& b) {
-  return intersects(a.del, b.pre) || intersects(b.del, a.pre) || intersects(a.add, b.del) || intersects(a.del, b.add);
-}
-
-}  // namespace
-
+// Fact-indexed, so that the set-up is linear in the task; the operators
+// one interferes with are gathered the first time a stubborn set needs
+// them (all pairs of 20,000 operators would take seconds and gigabytes).
 StubbornSets::StubbornSets(const Task& task)
     : task_(task),
       achievers_(task.numFacts()),
+      requirers_(task.numFacts()),
+      deleters_(task.numFacts()),
       interfering_(task.operators.size()),
+      interference_known_(task.operators.size(), 0),
       operator_mark_(task.operators.size(), 0),
       fact_mark_(task.numFacts(), 0) {
-  for (size_t o = 0; o < task.operators.size(); ++o)
-    for (FactId fact : task.operators[o].add) achievers_[fact].push_back(static_cast<OperatorId>(o));
-  for (size_t a = 0; a < task.operators.size(); ++a)
-    for (size_t b = a + 1; b < task.operators.size(); ++b)
-      if (interfere(task.operators[a], task.operators[b])) {
-        interfering_[a].push_back(static_cast<OperatorId>(b));
-        interfering_[b].push_back(static_cast<OperatorId>(a));
-      }
+  for (size_t o = 0; o < task.operators.size(); ++o) {
+    const Operator& op = task.operators[o];
+    for (FactId fact : op.add) achievers_[fact].push_back(static_cast<OperatorId>(o));
+    for (FactId fact : op.pre) requirers_[fact].push_back(static_cast<OperatorId>(o));
+    for (FactId fact : op.del) deleters_[fact].push_back(static_cast<OperatorId>(o));
+  }
+}
+
+// The operators `op` disables or is disabled by (one deletes the other's
+// precondition), or conflicts with (one deletes what the other adds).
+const std::vector<OperatorId>& StubbornSets::interferingWith(OperatorId op) {
+  std::vector<OperatorId>& found = interfering_[op];
+  if (interference_known_[op]) return found;
+  interference_known_[op] = 1;
+  const Operator& o = task_.operators[op];
+  const auto gather = [&](const std::vector<FactId>& facts, const std::vector<std::vector<OperatorId>>& index) {
+    for (FactId fact : facts) found.insert(found.end(), index[fact].begin(), index[fact].end());
+  };
+  gather(o.del, requirers_);
+  gather(o.del, achievers_);
+  gather(o.pre, deleters_);
+  gather(o.add, deleters_);
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  found.erase(std::remove(found.begin(), found.end(), op), found.end());
+  return found;
 }
 
 void StubbornSets::enqueue(OperatorId op) {
@@ -68,7 +75,7 @@ size_t StubbornSets::prune(const Word* state, std::vector<OperatorId>& applicabl
     if (missing != op.pre.end()) {
       enqueueAchievers(*missing);
     } else {
-      for (OperatorId other : interfering_[queue_[next]]) enqueue(other);
+      for (OperatorId other : interferingWith(queue_[next])) enqueue(other);
     }
   }
   const size_t before = applicable.size();

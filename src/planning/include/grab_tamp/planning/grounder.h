@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "grab_tamp/planning/deadline.h"
 #include "grab_tamp/planning/pddl.h"
 #include "grab_tamp/planning/task.h"
 
 namespace grab_tamp::planning {
 
-Task groundTask(const Domain& domain, const Problem& problem);
+// Throws DeadlinePassed once `deadline` passes.
+Task groundTask(const Domain& domain, const Problem& problem, const Deadline& deadline = Deadline());
 
 // The atoms ("(pred a b)", static ones included) true in some state of the
 // delete relaxation: what PlanningFailureReason explains unreachability by.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grab_tamp/planning/deadline.h"
 #include "grab_tamp/planning/heuristic.h"
 #include "grab_tamp/planning/task.h"
 
@@ -57,7 +58,11 @@ struct SearchResult {
   SearchStatistics stats;
 };
 
+// The time limit counts from the call.
 SearchResult runSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
                        const PruningSettings& pruning = {});
+// The time limit is `deadline`, checked at every state generated.
+SearchResult runSearch(const Task& task, SearchAlgorithm algorithm, Heuristic& heuristic, const SearchLimits& limits,
+                       const PruningSettings& pruning, const Deadline& deadline);
 
 }  // namespace grab_tamp::planning

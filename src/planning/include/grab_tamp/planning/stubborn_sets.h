@@ -23,10 +23,13 @@ class StubbornSets {
  private:
   void enqueueAchievers(FactId fact);
   void enqueue(OperatorId op);
+  const std::vector<OperatorId>& interferingWith(OperatorId op);
 
   const Task& task_;
-  std::vector<std::vector<OperatorId>> achievers_;
-  std::vector<std::vector<OperatorId>> interfering_;
+  // By fact: the operators that add it, need it, delete it.
+  std::vector<std::vector<OperatorId>> achievers_, requirers_, deleters_;
+  std::vector<std::vector<OperatorId>> interfering_;  // by operator, once interference_known_
+  std::vector<char> interference_known_;
   // Marks of the current call: equal to stamp_ when set, so nothing is cleared per state.
   std::vector<uint32_t> operator_mark_, fact_mark_;
   uint32_t stamp_ = 0;
