@@ -228,6 +228,23 @@ TEST(GroundCli, HostileSpecsAndGraphsAreRefusedByName) {
   EXPECT_NE(run.all().find("number overflow"), std::string::npos) << run.all();
 }
 
+// Each field of a graph file that cannot be true is named, all in one message.
+TEST(ObservedGraph, AGraphWithImpossibleFieldsIsRefusedFieldByField) {
+  const std::string errors = graphErrors(R"({
+    "step": "one",
+    "regions": [{"id": "D1", "kind": "drawer", "contains": ["cup_1", "ghost"]}, {"id": "D1", "kind": "drawer"}],
+    "objects": [{"id": "cup_1", "label": "cup", "region": "D1", "extents": {"length": {"value": -0.08, "stddev": 0.001}},
+                 "grasp_width": -0.01}],
+    "relations": [{"predicate": "floats_on", "subject": "cup_1", "object": "nobody"}]})");
+  for (const char* expected : {"g.json: step: expected an integer, got string", "regions[1].id: duplicate region id 'D1'",
+                               "regions[0].contains[1]: unknown object 'ghost' (not in objects)",
+                               "objects[0].extents.length: a size must be >= 0 (got -0.080000)",
+                               "objects[0].grasp_width: a size must be >= 0",
+                               "relations[0].predicate: unknown relation 'floats_on' (known: on)",
+                               "relations[0].object: unknown object 'nobody' (not in objects)"})
+    EXPECT_NE(errors.find(expected), std::string::npos) << expected << "\n" << errors;
+}
+
 TEST(Text, MalformedUtf8IsFoundAtItsFirstBadByte) {
   EXPECT_EQ(malformedUtf8At("plain ascii"), std::nullopt);
   EXPECT_EQ(malformedUtf8At("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x8d\xb5"), std::nullopt);  // é € 🍵

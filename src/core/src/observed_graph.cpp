@@ -1,6 +1,7 @@
 #include "grab_tamp/core/observed_graph.h"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 namespace grab_tamp::core {
@@ -125,6 +126,14 @@ MaybeQuantity readQuantity(const FieldReader& parent, const std::string& key) {
   return Quantity{*measured, stddev};
 }
 
+// A length, an area or a width: a measured size is never negative.
+MaybeQuantity readSize(const FieldReader& parent, const std::string& key) {
+  MaybeQuantity size = readQuantity(parent, key);
+  if (size && size->value < 0.0)
+    parent.diagnostics().add(childPath(parent.path(), key), "a size must be >= 0 (got " + std::to_string(size->value) + ")");
+  return size;
+}
+
 template <typename Read>
 void readGroup(const FieldReader& parent, const std::string& key, const std::vector<std::string>& fields, Read read) {
   if (!parent.has(key)) return;
@@ -156,20 +165,20 @@ ObjectEvidence readEvidence(const FieldReader& reader) {
   }
   evidence.yaw = reader.optionalNumber("yaw", 0.0);
   readGroup(reader, "extents", {"length", "width", "height"}, [&](const FieldReader& group) {
-    evidence.extents = {readQuantity(group, "length"), readQuantity(group, "width"), readQuantity(group, "height")};
+    evidence.extents = {readSize(group, "length"), readSize(group, "width"), readSize(group, "height")};
   });
   readGroup(reader, "cavity", {"opening", "inner_depth"}, [&](const FieldReader& group) {
-    evidence.cavity = {readQuantity(group, "opening"), readQuantity(group, "inner_depth")};
+    evidence.cavity = {readSize(group, "opening"), readSize(group, "inner_depth")};
   });
   readGroup(reader, "support", {"height", "length", "width", "area", "free_area"}, [&](const FieldReader& group) {
-    evidence.support = {readQuantity(group, "height"), readQuantity(group, "length"), readQuantity(group, "width"),
-                        readQuantity(group, "area"), readQuantity(group, "free_area")};
+    evidence.support = {readQuantity(group, "height"), readSize(group, "length"), readSize(group, "width"),
+                        readSize(group, "area"), readSize(group, "free_area")};
   });
   readGroup(reader, "tip", {"type", "size"}, [&](const FieldReader& group) {
-    evidence.tip = {group.optionalString("type", ""), readQuantity(group, "size")};
+    evidence.tip = {group.optionalString("type", ""), readSize(group, "size")};
   });
-  evidence.grasp_width = readQuantity(reader, "grasp_width");
-  evidence.nominal_size = readQuantity(reader, "nominal_size");
+  evidence.grasp_width = readSize(reader, "grasp_width");
+  evidence.nominal_size = readSize(reader, "nominal_size");
   return evidence;
 }
 
@@ -226,8 +235,9 @@ ObservedGraph graphFromJson(const Json& document, const std::string& source) {
     if (!reader.isObject()) continue;
     reader.rejectUnknownKeys({"id", "kind", "inspected", "contains", "open"});
     const bool inspected = reader.optionalBool("inspected", false);
-    graph.addRegion(Region{reader.requiredString("id"), reader.optionalString("kind", ""), inspected, {},
-                           reader.optionalBool("open", inspected)});
+    const std::string id = reader.requiredString("id");
+    if (graph.findRegion(id)) diagnostics.add(childPath(reader.path(), "id"), "duplicate region id '" + id + "'");
+    graph.addRegion(Region{id, reader.optionalString("kind", ""), inspected, {}, reader.optionalBool("open", inspected)});
   }
 
   std::vector<ObjectEvidence> objects;
@@ -244,16 +254,34 @@ ObservedGraph graphFromJson(const Json& document, const std::string& source) {
     objects.push_back(std::move(evidence));
   }
 
+  const auto requireObject = [&](const std::string& path, const std::string& id) {
+    if (!ids.count(id)) diagnostics.add(path, "unknown object '" + id + "' (not in objects)");
+  };
+  for (size_t i = 0; i < regions.size(); ++i) {
+    FieldReader reader(regions[i], indexPath("regions", i), diagnostics);
+    if (!reader.isObject() || !reader.has("contains")) continue;
+    const std::vector<std::string> contained = reader.stringList("contains", false);
+    for (size_t k = 0; k < contained.size(); ++k) requireObject(indexPath(childPath(reader.path(), "contains"), k), contained[k]);
+  }
   const Json& relations = root.array("relations", false);
   for (size_t i = 0; i < relations.size(); ++i) {
     FieldReader reader(relations[i], indexPath("relations", i), diagnostics);
     if (!reader.isObject()) continue;
     reader.rejectUnknownKeys({"predicate", "subject", "object"});
-    graph.addRelation({reader.requiredString("predicate"), reader.requiredString("subject"), reader.requiredString("object")});
+    const ObservedRelation relation{reader.requiredString("predicate"), reader.requiredString("subject"), reader.requiredString("object")};
+    if (relation.predicate != kStandsOnRelation)
+      diagnostics.add(childPath(reader.path(), "predicate"),
+                      "unknown relation '" + relation.predicate + "' (known: " + kStandsOnRelation + ")");
+    requireObject(childPath(reader.path(), "subject"), relation.subject);
+    requireObject(childPath(reader.path(), "object"), relation.object);
+    graph.addRelation(relation);
   }
+  const auto step = root.optionalInteger("step");
+  if (step && (*step < 0 || *step > std::numeric_limits<int>::max()))
+    diagnostics.add("step", "must be in [0, " + std::to_string(std::numeric_limits<int>::max()) + "] (got " + std::to_string(*step) + ")");
   diagnostics.throwIfAny();
   graph.update(objects);
-  graph.setStep(static_cast<int>(root.optionalInteger("step").value_or(0)));
+  graph.setStep(static_cast<int>(step.value_or(0)));
   return graph;
 }
 
