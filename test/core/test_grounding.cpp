@@ -258,12 +258,25 @@ relations:
   EXPECT_NE(outcome.reason.text().find("screw_1 with workpiece_1: FITS_IN violated"), std::string::npos) << outcome.reason.text();
   EXPECT_NE(outcome.reason.text().find("its GRASPABLE is unknown"), std::string::npos) << outcome.reason.text();
 
+  const auto standsUnknown = [](const GroundingOutcome& outcome) {
+    ASSERT_EQ(outcome.verification.roles[0].rejections.size(), 1U);
+    EXPECT_EQ(outcome.verification.roles[0].rejections[0].predicate, "GRASPABLE");
+    EXPECT_EQ(outcome.verification.roles[0].rejections[0].result.truth, Truth::Unknown);
+  };
   ObjectEvidence fitting = Evidence("screw_1", "screw").nominalSize(0.004);  // fits: its unknown check stands
   fitting.grasp_width = screw.grasp_width;
-  outcome = ground(spec, graphOf({fitting, workpiece}));
-  ASSERT_EQ(outcome.verification.roles[0].rejections.size(), 1U);
-  EXPECT_EQ(outcome.verification.roles[0].rejections[0].predicate, "GRASPABLE");
-  EXPECT_EQ(outcome.verification.roles[0].rejections[0].result.truth, Truth::Unknown);
+  standsUnknown(ground(spec, graphOf({fitting, workpiece})));
+  // A second workpiece, itself unknown (its grasp width unmeasured), may yet take the thin screw.
+  const TaskSpec graspable_workpieces = specFromYaml(R"(
+roles:
+  - {id: screw, categories: [screw], unary: [GRASPABLE]}
+  - {id: workpiece, categories: [workpiece], unary: [GRASPABLE]}
+relations:
+  - {role_a: screw, role_b: workpiece, predicate: FITS_IN}
+)");
+  const ObjectEvidence held = Evidence("workpiece_1", "workpiece").nominalSize(0.0045).graspWidth(0.03);
+  const ObjectEvidence unmeasured = Evidence("workpiece_2", "workpiece").nominalSize(0.003);
+  standsUnknown(ground(graspable_workpieces, graphOf({screw, held, unmeasured})));
 }
 
 TEST(FailureReason, RelationNoPairSatisfiesNamesTheClosestPair) {

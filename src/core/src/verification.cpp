@@ -151,8 +151,8 @@ RelationTable verifyRelation(const Relation& relation, const RoleCandidates& a, 
 
 // The relation that refutes `object` of role `role` whatever its unknown
 // unary check would measure: one it takes part in that is violated with
-// every verified candidate of the other role. No closer look at the
-// object can change that.
+// every verified candidate of the other role, none of whose candidates is
+// itself still unknown. No closer look at the object can change that.
 std::optional<CheckRecord> refutation(const TaskSpec& spec, const ObservedGraph& graph, const PredicateRegistry& predicates,
                                       BinaryCheckMemo& memo, const Verification& verification, size_t role, int object) {
   const auto& objects = graph.objects();
@@ -160,7 +160,9 @@ std::optional<CheckRecord> refutation(const TaskSpec& spec, const ObservedGraph&
     const bool as_a = relation.role_a == spec.roles[role].id, as_b = relation.role_b == spec.roles[role].id;
     if (as_a == as_b) continue;  // not its relation, or one within the role
     const RoleCandidates& others = verification.roles[spec.roleIndex(as_a ? relation.role_b : relation.role_a)];
-    if (others.verified.empty()) continue;
+    const bool others_pending = std::any_of(others.rejections.begin(), others.rejections.end(),
+                                            [](const CheckRecord& r) { return r.result.truth == Truth::Unknown; });
+    if (others.verified.empty() || others_pending) continue;
     const PredicateDefinition& predicate = *predicates.find(relation.predicate);
     const Params params = predicates.thresholds(predicate.name, relation.params);
     const uint64_t signature = memo.signature(predicate.name, params);
