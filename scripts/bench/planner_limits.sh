@@ -35,6 +35,6 @@ for task in gripper-200:gripper blocksworld-100:blocksworld; do
     > /dev/null 2> "$work/stderr"
   code=$?
   set -e
-  read -r wall kilobytes < "$work/time"
+  read -r wall kilobytes < <(tail -n 1 "$work/time")  # time writes a line before it for a non-zero exit
   printf '| %s | %d | %s | %d |\n' "$problem" "$code" "$wall" $((kilobytes / 1024))
 done

@@ -18,6 +18,7 @@ class LmCutHeuristic : public RelaxationHeuristic {
     costs_ = unit_costs_;
     int total = 0;
     while (true) {
+      checkDeadline();
       const int hmax = exploration_.explore(state, costs_, Combine::Max);
       if (hmax == RelaxedExploration::kUnreached) return kDeadEnd;
       if (hmax == 0) return total;

@@ -80,7 +80,14 @@ class BestFirstSearch {
   SearchResult run() {
     const auto start = Clock::now();
     SearchResult result;
-    if (task_.unreachable_goals.empty()) result.status = search(result);
+    heuristic_.stopAt(&deadline_);
+    try {
+      if (task_.unreachable_goals.empty()) result.status = search(result);
+    } catch (const DeadlinePassed&) {
+      result.status = SearchStatus::LimitReached;
+      result.limit = "time";
+    }
+    heuristic_.stopAt(nullptr);
     result.stats = stats_;
     result.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;

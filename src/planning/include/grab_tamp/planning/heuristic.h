@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "grab_tamp/planning/deadline.h"
 #include "grab_tamp/planning/state.h"
 
 namespace grab_tamp::planning {
@@ -23,6 +24,17 @@ class Heuristic {
   // Estimated cost to a goal, or kDeadEnd when no goal is reachable.
   virtual int evaluate(const Word* state) = 0;
   virtual bool admissible() const = 0;
+  // While set, an evaluation that runs past `deadline` throws DeadlinePassed
+  // (one LM-cut evaluation of a large task takes most of a second).
+  void stopAt(const Deadline* deadline) { deadline_ = deadline; }
+
+ protected:
+  void checkDeadline() const {
+    if (deadline_ && deadline_->passed()) throw DeadlinePassed("computing a heuristic");
+  }
+
+ private:
+  const Deadline* deadline_ = nullptr;
 };
 
 // Throws std::invalid_argument naming the known heuristics.
