@@ -33,7 +33,7 @@ struct RoleCandidates {
   // Failed unary checks (violated or unknown); at the binary level, an
   // unknown one is replaced by the relation that refutes the candidate
   // whatever it measures, if one does (violated with every verified
-  // candidate of the other role).
+  // candidate of the other role, none of whose candidates is unknown).
   std::vector<CheckRecord> rejections;
 
   int positionOf(int object) const;     // index into `verified`, -1 when not verified
