@@ -1,10 +1,19 @@
 #!/usr/bin/python3
 """Sums the JUnit XML files under a catkin test_results folder and prints one
-'N passed, N failed' line; exits 1 when a test failed, was skipped (a failed
-set-up skips a whole suite) or none ran."""
+'N passed, N failed' line, after each failure with the first lines of what it
+reported (a CI log keeps only its tail); exits 1 when a test failed, was
+skipped (a failed set-up skips a whole suite) or none ran."""
 import pathlib
 import sys
 import xml.etree.ElementTree as ElementTree
+
+REPORTED_LINES = 12
+
+
+def first_lines(report) -> str:
+    text = (report.get("message") or "") + "\n" + (report.text or "")
+    lines = [line for line in text.splitlines() if line.strip()][:REPORTED_LINES]
+    return "".join(f"\n    {line[:300]}" for line in lines)
 
 
 def main(results_dir: str) -> int:
@@ -23,9 +32,10 @@ def main(results_dir: str) -> int:
                 failures.append(f"{path.name}: {suite.get('name')} reports {reported - shown} failure(s) no test case shows")
         for case in root.iter("testcase"):
             name = f"{case.get('classname')}.{case.get('name')}"
-            if case.find("failure") is not None or case.find("error") is not None:
+            report = case.find("failure") if case.find("failure") is not None else case.find("error")
+            if report is not None:
                 failed += 1
-                failures.append(f"{path.name}: {name}")
+                failures.append(f"{path.name}: {name}" + first_lines(report))
             elif case.find("skipped") is not None:
                 skipped += 1
                 failures.append(f"{path.name}: {name} (skipped)")

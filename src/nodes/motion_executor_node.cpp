@@ -178,6 +178,7 @@ class MotionExecutor {
         return fail(result, 0, "error: the sim bridge's actions (" + settings_.sim_bridge + ") are not up");
       motion::Manipulator manipulator(scene_.model.get(), motion_, controller_, static_cast<unsigned>(settings_.seed));
       motion::ActionExecutor executor(manipulator, belief(), primitives_, settings_.domain);
+      motion::Looker(scene_.model.get(), motion_, manipulator, controller_).faceAhead();  // as the last look left it, in the arm's way
       ExecutePlanFeedback feedback;
       manipulator.onPhase([&](const std::string& phase) {
         feedback.phase = phase;

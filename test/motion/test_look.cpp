@@ -114,5 +114,38 @@ TEST(Look, AStickHalfHiddenInTheBinIsSeenWholeFromAcrossItsLength) {
   EXPECT_LT(stirrer.extents.length->stddev, 0.005);
 }
 
+// A look into the open drawer leaves the head turned aside and down, where
+// the arm's tucked posture passes; faced ahead again, it leaves the arm the
+// reach it had: the pot on the counter is picked.
+TEST(Look, FacedAheadAfterALookTheHeadLeavesTheArmItsReach) {
+  ompl::RNG::setSeed(11);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
+  world.openRegion("D1");
+  const auto settings = perceptionSettings();
+  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 3));
+  std::mt19937 noise(3);
+  const auto seen = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"spoon", "pot"});
+  const auto labelled = [&](const std::string& label) {
+    return std::find_if(seen.begin(), seen.end(), [&](const core::ObjectEvidence& e) { return e.label == label; });
+  };
+  ASSERT_NE(labelled("spoon"), seen.end());
+  ASSERT_NE(labelled("pot"), seen.end());
+  const core::ObjectEvidence& spoon = *labelled("spoon");
+
+  SimController controller(world);
+  Manipulator manipulator(world.model(), motionSettings(), controller, 5);
+  Looker looker(world.model(), motionSettings(), manipulator, controller);
+  const LookOutcome look = looker.look(Eigen::Vector3d(spoon.position[0], spoon.position[1], spoon.position[2]), 0.5);
+  ASSERT_TRUE(look.outcome) << toString(look.outcome.failure) << ": " << look.outcome.detail;
+  EXPECT_GT(std::abs(look.head.pan), 0.5) << "the look turns the head aside, off the arm";
+
+  looker.faceAhead();
+  const HeadAngles ahead = HeadAim(world.model(), motionSettings()).anglesIn(controller.worldState());
+  EXPECT_NEAR(ahead.pan, 0.0, 0.02);
+  EXPECT_NEAR(ahead.tilt, 0.0, 0.02);
+  const Outcome picked = manipulator.pick(*labelled("pot"));
+  EXPECT_TRUE(picked) << toString(picked.failure) << ": " << picked.detail;
+}
+
 }  // namespace
 }  // namespace grab_tamp::motion

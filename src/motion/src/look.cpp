@@ -150,6 +150,8 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const s
   return result;
 }
 
+void Looker::faceAhead() { turnHead(HeadAngles{}); }
+
 void Looker::turnHead(const HeadAngles& angles) {
   const HeadAngles now = aim_.anglesIn(controller_.worldState());
   Eigen::VectorXd start(2), goal(2);

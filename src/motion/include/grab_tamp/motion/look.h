@@ -55,6 +55,10 @@ class Looker {
   // target (LookSettings::max_tilt), and looks at it: from the directions
   // `around` (radians, from the target) first, then nearest the robot's side.
   LookOutcome look(const Eigen::Vector3d& target, double distance, const std::vector<double>& around = {});
+  // Turns the head back to face along the base's heading, level. Turned
+  // aside and down as a look leaves it, the head stands where the arm's
+  // tucked posture and the held objects pass.
+  void faceAhead();
 
  private:
   // Stands around `target` in the directions `around`, then nearest
