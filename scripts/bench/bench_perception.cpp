@@ -29,6 +29,7 @@ using namespace grab_tamp;
 struct Options {
   double depth_noise = 0.001;
   unsigned seed = 1;
+  bool list_misses = false;  // each measurement whose true value lies outside its ±3σ, on stderr
 };
 
 // True sizes of an object, by shape; absent where the shape has no such quantity.
@@ -121,8 +122,9 @@ int main(int argc, char** argv) {
     const std::string flag = argv[i];
     if (flag == "--depth-noise") options.depth_noise = std::stod(argv[i + 1]);
     else if (flag == "--seed") options.seed = static_cast<unsigned>(std::stoul(argv[i + 1]));
+    else if (flag == "--list-misses") options.list_misses = std::string(argv[i + 1]) == "true";
     else {
-      std::fprintf(stderr, "usage: bench_perception [--depth-noise METRES] [--seed N]\n");
+      std::fprintf(stderr, "usage: bench_perception [--depth-noise METRES] [--seed N] [--list-misses true|false]\n");
       return 2;
     }
   }
@@ -181,8 +183,13 @@ int main(int argc, char** argv) {
             {"height (" + shape + ")", {t.height, e.extents.height}}, {"opening", {t.opening, e.cavity.opening}},
             {"inner depth", {t.inner_depth, e.cavity.inner_depth}}, {"nominal size", {t.nominal_size, e.nominal_size}}};
         for (const auto& [quantity, truth_and_measured] : measured) {
-          scores.add(domain, quantity, band, truth_and_measured.first, truth_and_measured.second);
-          every.add(truth_and_measured.first, truth_and_measured.second);
+          const auto& [truth, value] = truth_and_measured;
+          scores.add(domain, quantity, band, truth, value);
+          every.add(truth, value);
+          if (options.list_misses && truth && value && std::abs(value->value - *truth) > 3 * value->stddev)
+            std::fprintf(stderr, "miss: %s/%s %s %s: true %.4f, measured %.4f ± %.4f m (%s)\n", domain.c_str(), variant.c_str(),
+                         world.variant().objects[best].id.c_str(), quantity.c_str(), *truth, value->value, value->stddev,
+                         band.c_str());
         }
       }
       const auto found = std::count(used.begin(), used.end(), true);

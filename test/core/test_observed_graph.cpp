@@ -88,6 +88,28 @@ TEST(ObservedGraph, ViewsThatAgreePlaceTheObjectByTheirPrecision) {
   EXPECT_LT(table.position[0], 2.001);
 }
 
+// Recognition now and then reads another drive type than there is: one
+// such reading neither replaces those before it nor, against one other, decides.
+TEST(ObservedGraph, ATipTypeReadOnceOtherwiseIsOutvotedAndATieLeavesItUnknown) {
+  ObservedGraph graph;
+  graph.update({Evidence("driver_1", "screwdriver").tip("phillips", 0.006)});
+  graph.update({Evidence("driver_1", "screwdriver").tip("flat", 0.006)});
+  const ObjectEvidence& driver = *graph.findObject("driver_1");
+  EXPECT_EQ(driver.tip.type, "") << "one phillips, one flat";
+  graph.update({Evidence("driver_1", "screwdriver").tip("phillips", 0.006)});
+  EXPECT_EQ(driver.tip.type, "phillips");
+  graph.update({Evidence("driver_1", "screwdriver").tip("flat", 0.006)});
+  EXPECT_EQ(driver.tip.type, "") << "two of each";
+  ObjectEvidence unread = Evidence("driver_1", "screwdriver");
+  graph.update({unread});
+  EXPECT_EQ(driver.tip.type, "") << "a view that reads no type adds no reading";
+  Tip seen_thrice;
+  addTipReadings(seen_thrice, {{"flat", 1}, {"phillips", 2}});
+  graph.update({Evidence("driver_1", "screwdriver").tip(seen_thrice)});
+  EXPECT_EQ(driver.tip.type, "phillips") << "3 flat, 4 phillips";
+  EXPECT_EQ(driver.tip.readings, (std::map<std::string, int>{{"flat", 3}, {"phillips", 4}}));
+}
+
 TEST(ObservedGraph, PlacedMeansInARegionTheFixtureARegionIsNamedAfterOrOnAnObject) {
   ObservedGraph graph;
   graph.addRegion({"workbench", "surface", true, {}, true});

@@ -50,6 +50,10 @@ class Evidence {
     e_.tip = {type, exact(size)};
     return *this;
   }
+  Evidence& tip(const Tip& tip) {
+    e_.tip = tip;
+    return *this;
+  }
   Evidence& graspWidth(double width) {
     e_.grasp_width = exact(width);
     return *this;

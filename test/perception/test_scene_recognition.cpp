@@ -65,6 +65,26 @@ TEST(SceneRecognition, AStirrerHalfHiddenInTheBinIsBoundedAroundItsLength) {
   EXPECT_NEAR(length.value, 0.2, 3 * length.stddev);
 }
 
+// The coffee jar and the pitcher on the Kitchen counter, their floors seen
+// through their openings from the cameras above: the depth reaches the floor,
+// not the outer wall's foot that a rim fitted on the near lip puts inside.
+TEST(SceneRecognition, AVesselsInnerDepthEndsAtTheFloorSeenThroughItsOpening) {
+  const auto settings = PerceptionSettings::load(GRAB_TAMP_CONFIG_DIR "/perception.yaml");
+  for (const int seed : {0, 1, 2}) {
+    sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", seed);
+    ObservationPipeline pipeline(settings, makeDetector(settings, seed));
+    std::mt19937 noise(seed);
+    std::map<std::string, core::ObjectEvidence> by_label;
+    for (auto& object : pipeline.observe(test::sensorFrames(world, 0.001, noise), {"coffee jar", "pitcher"}))
+      by_label[object.label] = object;
+    for (const auto& [label, depth] : {std::pair<std::string, double>{"coffee jar", 0.13}, {"pitcher", 0.18}}) {
+      ASSERT_TRUE(by_label.count(label) && by_label[label].cavity.inner_depth) << label << ", seed " << seed;
+      const core::Quantity measured = *by_label[label].cavity.inner_depth;
+      EXPECT_NEAR(measured.value, depth, 3 * measured.stddev) << label << ", seed " << seed;
+    }
+  }
+}
+
 // The screwdriver lying on the tool cabinet's shelf, seen by the front
 // camera from the side: the top band of its handle curves like the arc of
 // a rim, but what lies below that arc is the handle's near side, seen from

@@ -36,6 +36,26 @@ MaybeQuantity fuse(const MaybeQuantity& a, const MaybeQuantity& b) {
 
 namespace {
 
+std::map<std::string, int> typeReadings(const Tip& tip) {
+  if (!tip.readings.empty() || tip.type.empty()) return tip.readings;
+  return {{tip.type, 1}};
+}
+
+}  // namespace
+
+void addTipReadings(Tip& tip, const std::map<std::string, int>& readings) {
+  tip.readings = typeReadings(tip);
+  for (const auto& [type, count] : readings) tip.readings[type] += count;
+  int most = 0;
+  tip.type.clear();
+  for (const auto& [type, count] : tip.readings) {
+    if (count == most) tip.type.clear();
+    if (count > most) most = count, tip.type = type;
+  }
+}
+
+namespace {
+
 // Two measurements further apart than this many combined stddevs are not of
 // the same thing seen alike.
 constexpr double kConsistentStddevs = 3.0;
@@ -117,7 +137,7 @@ void refineEvidence(ObjectEvidence& known, const ObjectEvidence& observation) {
   known.cavity.opening = fuseSeenSize(known.cavity.opening, observation.cavity.opening);
   known.cavity.inner_depth = fuseSeenSize(known.cavity.inner_depth, observation.cavity.inner_depth);
   refineSupport(known.support, observation.support);
-  if (!observation.tip.type.empty()) known.tip.type = observation.tip.type;
+  addTipReadings(known.tip, typeReadings(observation.tip));
   known.tip.size = fuse(known.tip.size, observation.tip.size);
   known.grasp_width = fuseSeenSize(known.grasp_width, observation.grasp_width);
   known.nominal_size = fuse(known.nominal_size, observation.nominal_size);

@@ -100,10 +100,11 @@ std::vector<std::pair<BasePose, HeadAngles>> Looker::stands(const Eigen::Vector3
 }
 
 // The nearest stand `distance` or farther (in steps of kWidening) from the
-// target in direction `around`, the head turned to `side`, from which the
-// head aims at the target within max_tilt and sees it: a low target needs a
-// stand far enough for the tilt, one inside a bin a stand near enough to see
-// over its wall.
+// target in direction `around`, the head turned to `side`, where the base
+// stands free and from which the head aims at the target within max_tilt and
+// sees it: a low target needs a stand far enough for the tilt, one inside a
+// bin a stand near enough to see over its wall, one in a cabinet a stand
+// clear of its open door.
 std::optional<std::pair<BasePose, HeadAngles>> Looker::standAround(const Eigen::Vector3d& target, double distance, double around,
                                                                    double side) {
   const double facing = around + M_PI;  // from the stand towards the target
@@ -111,7 +112,8 @@ std::optional<std::pair<BasePose, HeadAngles>> Looker::standAround(const Eigen::
     const BasePose stand{target.x() + distance * std::cos(around), target.y() + distance * std::sin(around),
                          std::remainder(facing - side * settings_.side_pan, 2 * M_PI)};
     const auto head = aim_.at(stand, target);
-    if (head && head->tilt <= settings_.max_tilt && aim_.sees(stand, *head, target)) return std::make_pair(stand, *head);
+    if (head && head->tilt <= settings_.max_tilt && aim_.sees(stand, *head, target) && manipulator_.standsFree(stand))
+      return std::make_pair(stand, *head);
   }
   return std::nullopt;
 }
@@ -126,7 +128,6 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const s
                     "look: no free stand " + std::to_string(distance) + " m from the point aims the head at it with a clear line of sight"};
   int attempts = 0;
   for (const auto& [stand, head] : stands(target, distance, from, around)) {
-    if (!manipulator_.standsFree(stand)) continue;
     if (attempts++ == settings_.attempts) break;
     result.outcome = manipulator_.driveBase(stand);
     if (!result.outcome) {

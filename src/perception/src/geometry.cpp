@@ -165,21 +165,28 @@ void measureCavity(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewp
   const double outer_radius = quantile(radial, 1.0 - s.opening_percentile);
   const double middle = 0.5 * (inner_radius + outer_radius);
   if (inner_radius <= 0 || inner_radius < kMinRimRatio * outer_radius) return;  // no ring, or a filled top
-  size_t top_inside = 0, through_opening = 0;
-  std::vector<double> below_inside;
+  size_t top_inside = 0;
+  std::vector<double> below_inside;  // inside the ring's middle in plan, below the rim
+  std::vector<pcl::PointXYZ> seen_inside;  // of those, the ones some camera saw through the opening
   for (const auto& p : cloud) {
     if (radius_of(p) >= middle) continue;
     if (p.z > top - s.rim_band && radius_of(p) < 0.8 * inner_radius) ++top_inside;
     if (p.z >= top - s.rim_band) continue;
     below_inside.push_back(p.z);
-    if (seenThroughOpening(p, viewpoints, *circle, top, middle)) ++through_opening;
+    if (seenThroughOpening(p, viewpoints, *circle, top, middle)) seen_inside.push_back(p);
   }
-  const bool opening_seen = through_opening >= kMinCavityPoints || inner_radius >= kThinArcRatio * outer_radius;
+  const bool looked_in = seen_inside.size() >= kMinCavityPoints;
+  const bool opening_seen = looked_in || inner_radius >= kThinArcRatio * outer_radius;
   if (!opening_seen || below_inside.size() < kMinCavityPoints || top_inside > below_inside.size()) return;
-  const double lowest = quantile(below_inside, kLowestQuantile);
+  // The floor is seen through the opening alone: a point below the rim seen
+  // from outside it, inside the ring in plan where the ring's fit is off, is
+  // the outer wall, lower than the floor.
+  if (top - quantile(below_inside, kLowestQuantile) < s.min_cavity_drop) return;
+  std::vector<double> seen_heights;
+  for (const auto& p : seen_inside) seen_heights.push_back(p.z);
+  const double lowest = quantile(looked_in ? seen_heights : below_inside, kLowestQuantile);
   const double depth = top - lowest;
-  if (depth < s.min_cavity_drop) return;
-  const auto floor_points = std::count_if(cloud.begin(), cloud.end(), [&](const pcl::PointXYZ& p) {
+  const auto floor_points = std::count_if(seen_inside.begin(), seen_inside.end(), [&](const pcl::PointXYZ& p) {
     return radius_of(p) < 0.5 * inner_radius && p.z < lowest + s.rim_band;
   });
   g.cavity.opening = Quantity{2 * inner_radius, std::sqrt(2.0) * u.edge};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <pcl/common/common.h>
 
@@ -23,7 +24,8 @@ struct MergedObject {
   Cloud::Ptr cloud = std::make_shared<Cloud>();
   double pixel_size = 0;
   std::vector<double> surface_heights;  // of what it stands on, one per view that saw around it
-  Detection best;  // the highest-scoring detection, for its recognised tip
+  Detection best;  // the highest-scoring detection, for its recognised tip size
+  std::map<std::string, int> tip_readings;  // the tip types its detections read
   Track track() const;
   void absorb(MergedObject&& other);
 };
@@ -34,6 +36,7 @@ void MergedObject::absorb(MergedObject&& other) {
   seen_in.insert(seen_in.end(), other.seen_in.begin(), other.seen_in.end());
   pixel_size = std::max(pixel_size, other.pixel_size);
   surface_heights.insert(surface_heights.end(), other.surface_heights.begin(), other.surface_heights.end());
+  for (const auto& [type, count] : other.tip_readings) tip_readings[type] += count;
   if (other.score > score) {
     label = other.label;
     score = other.score;
@@ -59,7 +62,7 @@ core::ObjectEvidence evidenceOf(const MergedObject& merged, const ObjectGeometry
   evidence.cavity = geometry.cavity;
   evidence.support = geometry.support;
   evidence.grasp_width = geometry.grasp_width;
-  evidence.tip.type = merged.best.tip_type;
+  core::addTipReadings(evidence.tip, merged.tip_readings);
   evidence.tip.size = merged.best.tip_size;
   evidence.nominal_size = merged.best.nominal_size;
   return evidence;
@@ -158,6 +161,7 @@ std::vector<core::ObjectEvidence> ObservationPipeline::observe(const std::vector
       object.seen_in = {{&frame, detection.box, detection.mask}};
       object.cloud = cloud;
       object.pixel_size = pixelFootprint(frame, *cloud);
+      if (!detection.tip_type.empty()) object.tip_readings[detection.tip_type] = 1;
       object.best = std::move(detection);
       seen.push_back(std::move(object));
     }

@@ -3,6 +3,7 @@
 // world frame). Every geometric quantity carries its standard deviation so
 // predicates can tell "unknown" (absent or too uncertain) from "violated".
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,7 +50,14 @@ struct SupportTop {       // planar top surface found by plane fitting
 struct Tip {              // drive feature: a driver's tip, or a fastener's head
   std::string type;       // e.g. "phillips", "flat"; empty when unknown
   MaybeQuantity size;     // characteristic size in metres
+  // How often each type was read. Recognition now and then reads another
+  // type than there is: the type read most often stands, and none while two
+  // are read equally often. Empty where `type` was read once.
+  std::map<std::string, int> readings;
 };
+
+// Adds readings of the type to `tip` and settles its type on them.
+void addTipReadings(Tip& tip, const std::map<std::string, int>& readings);
 
 struct ObjectEvidence {
   std::string id;
