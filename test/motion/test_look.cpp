@@ -19,6 +19,13 @@ perception::PerceptionSettings perceptionSettings() {
 
 MotionSettings motionSettings() { return MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"); }
 
+std::vector<core::ObjectEvidence> seenByTheSceneCameras(sim::SimWorld& world, const std::vector<std::string>& labels) {
+  const auto settings = perceptionSettings();
+  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 3));
+  std::mt19937 noise(3);
+  return pipeline.observe(test::sensorFrames(world, 0.001, noise), labels);
+}
+
 // The distance from `point` to the camera's optical axis (its -z), and how far ahead along it the point lies.
 std::pair<double, double> offAxis(const Eigen::Isometry3d& camera, const Eigen::Vector3d& point) {
   const Eigen::Vector3d axis = -camera.linear().col(2), to = point - camera.translation();
@@ -114,6 +121,24 @@ TEST(Look, AStickHalfHiddenInTheBinIsSeenWholeFromAcrossItsLength) {
   EXPECT_LT(stirrer.extents.length->stddev, 0.005);
 }
 
+// Asked to look from 0.3 m at the pot at the back of the counter, every
+// stand that near stands in the counter: the look steps back along a
+// direction until the base stands free, rather than giving it up.
+TEST(Look, ANearStandInsideTheCounterGivesWayToAFreeOneFartherOut) {
+  ompl::RNG::setSeed(11);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
+  const auto seen = seenByTheSceneCameras(world, {"pot"});
+  ASSERT_EQ(seen.size(), 1u);
+  const Eigen::Vector3d pot(seen.front().position[0], seen.front().position[1], seen.front().position[2]);
+
+  SimController controller(world);
+  Manipulator manipulator(world.model(), motionSettings(), controller, 5);
+  Looker looker(world.model(), motionSettings(), manipulator, controller);
+  const LookOutcome look = looker.look(pot, 0.3);
+  ASSERT_TRUE(look.outcome) << toString(look.outcome.failure) << ": " << look.outcome.detail;
+  EXPECT_GT(std::hypot(look.stand.x - pot.x(), look.stand.y - pot.y()), 0.35);
+}
+
 // A look into the open drawer leaves the head turned aside and down, where
 // the arm's tucked posture passes; faced ahead again, it leaves the arm the
 // reach it had: the pot on the counter is picked.
@@ -121,10 +146,7 @@ TEST(Look, FacedAheadAfterALookTheHeadLeavesTheArmItsReach) {
   ompl::RNG::setSeed(11);
   sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
   world.openRegion("D1");
-  const auto settings = perceptionSettings();
-  perception::ObservationPipeline pipeline(settings, perception::makeDetector(settings, 3));
-  std::mt19937 noise(3);
-  const auto seen = pipeline.observe(test::sensorFrames(world, 0.001, noise), {"spoon", "pot"});
+  const auto seen = seenByTheSceneCameras(world, {"spoon", "pot"});
   const auto labelled = [&](const std::string& label) {
     return std::find_if(seen.begin(), seen.end(), [&](const core::ObjectEvidence& e) { return e.label == label; });
   };

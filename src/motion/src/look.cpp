@@ -1,5 +1,6 @@
 #include "grab_tamp/motion/look.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "grab_tamp/motion/motion_error.h"
@@ -87,16 +88,28 @@ Looker::Looker(const mjModel* model, const MotionSettings& settings, Manipulator
       kinematics_(model, settings.robot), aim_(model, settings) {}
 
 std::vector<std::pair<BasePose, HeadAngles>> Looker::stands(const Eigen::Vector3d& target, double distance, const BasePose& from,
-                                                            std::vector<double> around) {
+                                                            const std::vector<double>& around) {
+  std::vector<double> headings;
   const double towards_robot = std::atan2(from.y - target.y(), from.x - target.x());
   const double step = 2 * M_PI / settings_.headings;
   for (int k = 0; k < settings_.headings; ++k)
-    around.push_back(towards_robot + (k % 2 ? 1 : -1) * ((k + 1) / 2) * step);  // 0, +1, -1, +2, ... steps from the robot's side
-  std::vector<std::pair<BasePose, HeadAngles>> found;
-  for (const double direction : around)
-    for (const double side : {1.0, -1.0})
-      if (auto stand = standAround(target, distance, direction, side)) found.push_back(*stand);
-  return found;
+    headings.push_back(towards_robot + (k % 2 ? 1 : -1) * ((k + 1) / 2) * step);  // 0, +1, -1, +2, ... steps from the robot's side
+  std::vector<std::pair<BasePose, HeadAngles>> asked, others;
+  const auto collect = [&](const std::vector<double>& directions, std::vector<std::pair<BasePose, HeadAngles>>& into) {
+    for (const double direction : directions)
+      for (const double side : {1.0, -1.0})
+        if (auto stand = standAround(target, distance, direction, side)) into.push_back(*stand);
+  };
+  collect(around, asked);
+  collect(headings, others);
+  // Of the headings all round, the nearest stands first (the image resolves
+  // more), the robot's side first among those as near.
+  const auto reach = [&](const std::pair<BasePose, HeadAngles>& stand) {
+    return std::hypot(stand.first.x - target.x(), stand.first.y - target.y());
+  };
+  std::stable_sort(others.begin(), others.end(), [&](const auto& a, const auto& b) { return reach(a) < reach(b) - 1e-6; });
+  asked.insert(asked.end(), others.begin(), others.end());
+  return asked;
 }
 
 // The nearest stand `distance` or farther (in steps of kWidening) from the

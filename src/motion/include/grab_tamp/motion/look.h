@@ -61,10 +61,11 @@ class Looker {
   void faceAhead();
 
  private:
-  // Stands around `target` in the directions `around`, then nearest
-  // `from`'s side first, each with the head angles that aim from it.
+  // Stands around `target` in the directions `around`, then from headings
+  // all round, nearest first and `from`'s side first among those as near,
+  // each with the head angles that aim from it.
   std::vector<std::pair<BasePose, HeadAngles>> stands(const Eigen::Vector3d& target, double distance, const BasePose& from,
-                                                      std::vector<double> around);
+                                                      const std::vector<double>& around);
   std::optional<std::pair<BasePose, HeadAngles>> standAround(const Eigen::Vector3d& target, double distance, double around,
                                                              double side);
   void turnHead(const HeadAngles& angles);
