@@ -175,6 +175,17 @@ TEST(Pddl, UnbalancedParenthesesAreReported) {
   EXPECT_NE(domainError(std::string(100000, '(')).find("d.pddl:1:1001: lists nested more than 1000 deep"), std::string::npos);
 }
 
+TEST(Pddl, ANameWithoutAQuestionMarkAmongParametersIsNoVariable) {
+  const std::string errors = domainError(tinyWith(":parameters (?from ?to - room)", ":parameters (?from storage - room)"));
+  EXPECT_NE(errors.find("'storage' in the parameters of action 'go' is no variable: a parameter starts with '?'"),
+            std::string::npos) << errors;
+}
+
+TEST(Pddl, AControlCharacterIsNamedWhereItIs) {
+  const std::string errors = domainError(std::string("(define (domain d)\n  (:predicates (p") + '\0' + "q)))");
+  EXPECT_NE(errors.find("d.pddl:2:18: control character 0x00 in a name: not PDDL text"), std::string::npos) << errors;
+}
+
 TEST(Pddl, MissingFileIsNamed) {
   EXPECT_NE(inputErrorOf([] { loadDomain("/nonexistent/d.pddl"); }).find("/nonexistent/d.pddl: cannot open file"),
             std::string::npos);

@@ -93,6 +93,13 @@ class ParserBase {
     return list;
   }
 
+  // A name without '?' among parameters would silently be one more parameter.
+  void requireVariables(const std::vector<TypedName>& names, const std::string& of) {
+    for (const auto& name : names)
+      if (name.name.empty() || name.name[0] != '?')
+        problems_.add(name.pos, "'" + name.name + "' in the parameters of " + of + " is no variable: a parameter starts with '?'");
+  }
+
   void rejectDuplicates(const std::vector<TypedName>& names, const char* what) {
     std::set<std::string> seen;
     for (const auto& name : names)
@@ -255,6 +262,7 @@ class DomainParser : ParserBase {
       // Only the parameters' number and types count: a name may repeat, as in
       // (in ?obj ?obj), which IPC domains contain and Fast Downward accepts.
       PredicateSchema predicate{item.head(), readTypedList(item.items, 1, "parameters"), item.pos};
+      requireVariables(predicate.parameters, "predicate '" + predicate.name + "'");
       if (domain_.findPredicate(predicate.name)) problems_.add(item.pos, "duplicate predicate '" + predicate.name + "'");
       domain_.predicates.push_back(predicate);
     }
@@ -279,6 +287,7 @@ class DomainParser : ParserBase {
       const SExpr& value = section.items[i + 1];
       if (key.atom == ":parameters") {
         action.parameters = value.is_list ? readTypedList(value.items, 0, "parameters") : std::vector<TypedName>{};
+        requireVariables(action.parameters, "action '" + action.name + "'");
         rejectDuplicates(action.parameters, "parameter");
       } else if (key.atom == ":precondition") {
         readCondition(value, action.precondition, "a precondition");

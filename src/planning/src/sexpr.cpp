@@ -10,6 +10,12 @@ namespace {
 // Deeper than any real domain or problem; the reader recurses once per level.
 constexpr int kMaxNesting = 1000;
 
+std::string hexByte(char c) {
+  static const char kDigits[] = "0123456789ABCDEF";
+  const auto byte = static_cast<unsigned char>(c);
+  return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xF];
+}
+
 std::string where(const std::string& source, SourcePos pos) {
   return source + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column);
 }
@@ -55,6 +61,7 @@ class Reader {
     while (index_ < text_.size()) {
       const char c = peek();
       if (std::isspace(static_cast<unsigned char>(c)) || c == '(' || c == ')' || c == ';' || (c == '?' && !atom.empty())) break;
+      if (std::iscntrl(static_cast<unsigned char>(c))) fail(pos_, "control character " + hexByte(c) + " in a name: not PDDL text");
       atom += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       advance();
     }
