@@ -27,6 +27,8 @@ PACKAGES=(
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri xvfb xauth
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev python3-onnx python3-numpy python3-yaml imagemagick time
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizers
+  clang libclang-rt-14-dev
 )
 
 apt_retry() {

@@ -12,6 +12,15 @@ target_compile_definitions(test_core PRIVATE
   GRAB_TAMP_GROUND_CLI="$<TARGET_FILE:grab_tamp_ground>")
 add_dependencies(test_core grab_tamp_ground)
 
+# The input readers on mutated copies of the project's files (libFuzzer: scripts/fuzz.sh).
+catkin_add_gtest(test_mutations fuzz/test_mutations.cpp)
+target_link_libraries(test_mutations grab_tamp_planning grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
+target_include_directories(test_mutations PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_mutations PRIVATE
+  GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
+  GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  GRAB_TAMP_PDDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/planning/pddl")
+
 # rostest: real master, real nodes.
 catkin_add_gtest(test_coordinator coordinator/test_closer_look.cpp)
 target_link_libraries(test_coordinator grab_tamp_coordinator ${GTEST_MAIN_LIBRARIES})

@@ -235,7 +235,9 @@ TEST(Variants, BadFilesNameTheFileAndField) {
   std::ofstream(path) << "domain: kitchen\nfeasible: false\nobjects:\n"
                          "  - {id: cup_1, category: cup, shape: vessel, region: D9, size: {radius: 0.04, height: 0.1}}\n"
                          "  - {id: cup_1, category: cup, shape: vessel, region: D1, size: {radius: -1, height: 0.1, depth: 0.05}}\n"
-                         "  - {id: pot_1, category: pot, shape: teapot, region: D1, size: {radius: 0.1}}\n";
+                         "  - {id: pot_1, category: pot, shape: teapot, region: D1, size: {radius: 0.1}}\n"
+                         "  - {id: cup_2, category: cup, shape: vessel, region: D1, size: {radius: 0.04, height: 0.1, depth: 0.09},"
+                         " rgba: [red, 0, 0, 1]}\n";
   const std::string errors = inputErrorOf([&] { Variant::load(path, domain); });
   EXPECT_NE(errors.find(path + ": objects[0].region: region 'D9' does not exist in kitchen"), std::string::npos) << errors;
   EXPECT_NE(errors.find(path + ": objects[0].size.depth: is required for a vessel"), std::string::npos) << errors;
@@ -243,6 +245,8 @@ TEST(Variants, BadFilesNameTheFileAndField) {
   EXPECT_NE(errors.find(path + ": objects[1].size.radius: must be a positive length"), std::string::npos) << errors;
   EXPECT_NE(errors.find(path + ": objects[1].id: duplicate object id 'cup_1'"), std::string::npos) << errors;
   EXPECT_NE(errors.find(path + ": infeasible: is required when feasible is false"), std::string::npos) << errors;
+  // Found by the variant fuzz target: a colour that is no list of numbers aborted the reader.
+  EXPECT_NE(errors.find(path + ": objects[3].rgba: must be [r, g, b, a], each in [0, 1]"), std::string::npos) << errors;
   EXPECT_NE(inputErrorOf([&] { SimWorld(kScenes, "kitchen", "k99_missing", 1); }).find("k99_missing.yaml: cannot open file"),
             std::string::npos);
   EXPECT_THROW(SimWorld(kScenes, "kitchen", "k01_counter_and_d1", 1).openRegion("D7"), SimError);

@@ -251,8 +251,24 @@ const ObjectSpec* Variant::findObject(const std::string& id) const {
   return nullptr;
 }
 
+namespace {
+
+// [r, g, b, a], each in [0, 1]; `fallback` where the value is not.
+std::vector<double> colourOf(const Json& value, const std::string& field, Diagnostics& diagnostics,
+                             const std::vector<double>& fallback) {
+  const auto unit = [](const Json& c) { return c.is_number() && c.get<double>() >= 0 && c.get<double>() <= 1; };
+  if (value.is_array() && value.size() == 4 && std::all_of(value.begin(), value.end(), unit)) return value.get<std::vector<double>>();
+  diagnostics.add(field, "must be [r, g, b, a], each in [0, 1]");
+  return fallback;
+}
+
+}  // namespace
+
 Variant Variant::load(const std::string& path, const SceneDomain& domain) {
-  const Json document = core::loadDocument(path);
+  return fromDocument(core::loadDocument(path), path, domain);
+}
+
+Variant Variant::fromDocument(const Json& document, const std::string& path, const SceneDomain& domain) {
   Diagnostics diagnostics(path);
   FieldReader root(document, "", diagnostics);
   diagnostics.throwIfAny();
@@ -315,7 +331,7 @@ Variant Variant::load(const std::string& path, const SceneDomain& domain) {
     } else if (!at.empty()) {
       diagnostics.add(core::childPath(field, "at"), "must be [x, y] in the region's frame");
     }
-    if (entry.has("rgba")) object.rgba = objects[i].at("rgba").get<std::vector<double>>();
+    if (entry.has("rgba")) object.rgba = colourOf(objects[i].at("rgba"), core::childPath(field, "rgba"), diagnostics, object.rgba);
     const auto shape = shapeParameters().find(object.shape);
     if (shape == shapeParameters().end()) {
       diagnostics.add(core::childPath(field, "shape"), "unknown shape '" + object.shape + "'");

@@ -73,6 +73,8 @@ struct Variant {
 
   const ObjectSpec* findObject(const std::string& id) const;
   static Variant load(const std::string& path, const SceneDomain& domain);
+  // A variant from its parsed file; `path` names it in errors and gives its id.
+  static Variant fromDocument(const core::Json& document, const std::string& path, const SceneDomain& domain);
 };
 
 // The variants of a domain, sorted by id.
