@@ -24,7 +24,7 @@ struct MergedObject {
   Cloud::Ptr cloud = std::make_shared<Cloud>();
   double pixel_size = 0;
   std::vector<double> surface_heights;  // of what it stands on, one per view that saw around it
-  Detection best;  // the highest-scoring detection, for its recognised tip size
+  Detection best;  // the highest-scoring detection, for its recognised tip and nominal sizes
   std::map<std::string, int> tip_readings;  // the tip types its detections read
   Track track() const;
   void absorb(MergedObject&& other);
