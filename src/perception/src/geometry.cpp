@@ -181,10 +181,11 @@ void measureCavity(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewp
   // The floor is seen through the opening alone: a point below the rim seen
   // from outside it, inside the ring in plan where the ring's fit is off, is
   // the outer wall, lower than the floor.
-  if (top - quantile(below_inside, kLowestQuantile) < s.min_cavity_drop) return;
+  const double lowest_below = quantile(below_inside, kLowestQuantile);
+  if (top - lowest_below < s.min_cavity_drop) return;
   std::vector<double> seen_heights;
   for (const auto& p : seen_inside) seen_heights.push_back(p.z);
-  const double lowest = quantile(looked_in ? seen_heights : below_inside, kLowestQuantile);
+  const double lowest = looked_in ? quantile(seen_heights, kLowestQuantile) : lowest_below;
   const double depth = top - lowest;
   const auto floor_points = std::count_if(seen_inside.begin(), seen_inside.end(), [&](const pcl::PointXYZ& p) {
     return radius_of(p) < 0.5 * inner_radius && p.z < lowest + s.rim_band;
