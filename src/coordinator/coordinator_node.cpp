@@ -208,9 +208,7 @@ class Coordinator {
     update.objects = seen.objects;
     update.inspected_region = region;
     update.looked_at = looked_at;
-    const auto updated = call<UpdateGraph>("/observed_graph/update", update);
-    if (!updated.success) throw NodeError("observed_graph: " + updated.message);
-    graph_ = updated.graph;
+    const auto updated = updateGraph(update);
     return {seen.objects.size(), updated.unseen, updated.dismissed};
   }
 
@@ -429,9 +427,16 @@ class Coordinator {
     }
     record_["regions_closed"] = update.closed_regions;
     if (update.closed_regions.empty()) return;
-    const auto updated = call<UpdateGraph>("/observed_graph/update", update);
+    updateGraph(update);
+  }
+
+  // Numbered, an update is applied once however often it is called.
+  UpdateGraph::Response updateGraph(UpdateGraph::Request update) {
+    update.sequence = ++graph_updates_;
+    auto updated = call<UpdateGraph>("/observed_graph/update", update, Repeatable::Yes);
     if (!updated.success) throw NodeError("observed_graph: " + updated.message);
     graph_ = updated.graph;
+    return updated;
   }
 
   bool holdsGroundedObject(const std::string& region) const {
@@ -485,8 +490,8 @@ class Coordinator {
     return goals;
   }
 
-  // A call that only reads, or computes from its request alone, may be
-  // made again: roscpp 1.15 can close a call's connection before its
+  // A call that only reads, computes from its request alone or is applied
+  // once per sequence number may be made again: roscpp 1.15 can close a call's connection before its
   // response is read (ros/ros_comm#1976), which looks like a dead node.
   enum class Repeatable { No, Yes };
 
@@ -507,7 +512,7 @@ class Coordinator {
         throw NodeError(node + ": " + name + " did not answer within " + std::to_string(settings_.call_timeout) + " s");
       }
       if (answered.get()) return service->response;
-      if (repeatable == Repeatable::No || attempt == 2) throw NodeError(node + ": calling " + name + " failed (the node died?)");
+      if (repeatable == Repeatable::No || attempt == 2) throw NodeError(node + ": calling " + name + " failed: its connection closed, or the node died");
       ROS_WARN("coordinator: calling %s failed; it has no side effect, so it is called once more", name.c_str());
     }
   }
@@ -616,6 +621,7 @@ class Coordinator {
   int executing_step_ = -1;
   TaskSpec spec_;
   ObservedGraph graph_;
+  uint32_t graph_updates_ = 0;
   GroundingResult grounding_;
   Plan plan_;
   std::vector<std::string> inspected_;

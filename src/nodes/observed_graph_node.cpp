@@ -1,6 +1,7 @@
 // observed_graph: G_O^k. ~update associates a batch of observations with the
 // objects seen so far (perception::updateGraph), places each in the region
-// whose volume holds it and marks the inspected region; ~get and ~clear;
+// whose volume holds it and marks the inspected region, once per sequence
+// number, so that a caller whose response was lost may call again; ~get and ~clear;
 // publishes the graph latched on ~graph and as rviz markers on ~markers
 // (boxes and labels of objects, region volumes coloured by inspection).
 // Regions come from the domain file (their kind and extent) and tf (their
@@ -50,6 +51,7 @@ class ObservedGraphNode {
   void reset() {
     graph_.clear();
     look_misses_.clear();
+    last_update_ = {};
     for (const auto& region : domain_.regions) graph_.addRegion({region.id, region.kind, region.joint.empty(), {}, region.joint.empty()});
   }
 
@@ -65,6 +67,10 @@ class ObservedGraphNode {
 
   bool update(UpdateGraph::Request& request, UpdateGraph::Response& response) {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (request.sequence != 0 && request.sequence == last_update_.sequence) {
+      response = last_update_.response;
+      return true;
+    }
     try {
       if (!request.inspected_region.empty() && !graph_.findRegion(request.inspected_region))
         throw core::InputError({"inspected_region: unknown region '" + request.inspected_region + "'"});
@@ -85,6 +91,7 @@ class ObservedGraphNode {
       response.message = error.what();
       ROS_WARN("observed_graph: update failed: %s", error.what());
     }
+    last_update_ = {request.sequence, response};
     return true;
   }
 
@@ -159,6 +166,10 @@ class ObservedGraphNode {
   std::mutex mutex_;
   core::ObservedGraph graph_;
   perception::LookMisses look_misses_{association_.looks_to_dismiss};
+  struct AnsweredUpdate {
+    uint32_t sequence = 0;
+    UpdateGraph::Response response;
+  } last_update_;
 };
 
 }  // namespace

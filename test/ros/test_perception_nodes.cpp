@@ -32,10 +32,11 @@ Observe::Response observe(const std::string& region, const std::vector<std::stri
   return callService<Observe>("/perception/observe", request);
 }
 
-UpdateGraph::Response update(const std::vector<ObjectEvidence>& objects, const std::string& inspected) {
+UpdateGraph::Response update(const std::vector<ObjectEvidence>& objects, const std::string& inspected, uint32_t sequence = 0) {
   UpdateGraph::Request request;
   request.objects = objects;
   request.inspected_region = inspected;
+  request.sequence = sequence;
   return callService<UpdateGraph>("/observed_graph/update", request);
 }
 
@@ -103,6 +104,19 @@ TEST(PerceptionNodes, InspectingTheDrawerAddsItsUtensilsAndKeepsTheCounter) {
   ASSERT_NE(spoon, after.graph.objects.end());
   EXPECT_GT(spoon->length.value / spoon->width.value, 3.0);
   EXPECT_EQ(after.graph.step, before.step + 1);
+}
+
+TEST(PerceptionNodes, AnUpdateCalledAgainWithItsSequenceIsAppliedOnce) {
+  const auto seen = observe("");
+  ASSERT_TRUE(seen.success) << seen.message;
+  const auto first = update(seen.objects, "", 7);
+  ASSERT_TRUE(first.success) << first.message;
+  const auto again = update(seen.objects, "", 7);  // as after a lost response
+  EXPECT_EQ(again.graph.step, first.graph.step);
+  EXPECT_EQ(again.graph.objects.size(), first.graph.objects.size());
+  EXPECT_EQ(callService<GetGraph>("/observed_graph/get", {}).graph.step, first.graph.step);
+  const auto next = update(seen.objects, "", 8);
+  EXPECT_EQ(next.graph.step, first.graph.step + 1);
 }
 
 TEST(PerceptionNodes, BadRequestsAreErrorsInTheResponse) {
