@@ -7,5 +7,6 @@ selection:
   margin_weight: 0.5
 search:
   max_enumerated: 1000        # valid groundings enumerated before SelectGrounding picks one
+  max_nodes: 2000000          # assignments one search may try (about 0.3 s) before it gives up undecided
 failure_reason:
   conflict_search_budget: 5000  # subset searches for the smallest conflicting role set

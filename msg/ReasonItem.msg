@@ -2,6 +2,7 @@ string NO_SEMANTIC_CANDIDATE=no_semantic_candidate
 string UNARY_CHECK_FAILED=unary_check_failed
 string RELATION_UNSATISFIED=relation_unsatisfied
 string ASSIGNMENT_CONFLICT=assignment_conflict
+string SEARCH_BUDGET_EXHAUSTED=search_budget_exhausted
 string kind
 string[] roles
 string text

@@ -184,7 +184,7 @@ TEST(Grounding, SearchModesFirstAllCount) {
   const GroundingSearch counted = groundRoles(problem, SearchMode::Count);
   EXPECT_EQ(counted.count, 6U);
   EXPECT_TRUE(counted.solutions.empty());
-  const GroundingSearch limited = groundRoles(problem, SearchMode::Count, 4);
+  const GroundingSearch limited = groundRoles(problem, SearchMode::Count, {4});
   EXPECT_EQ(limited.count, 4U);
   EXPECT_FALSE(limited.complete);
 }
@@ -331,6 +331,38 @@ TEST(FailureReason, IrreducibleCoreWhenTheBudgetIsExhausted) {
   const std::vector<int> core = smallestConflict({spec, task, v, graph, configuredPredicates()}, 3, smallest);
   EXPECT_FALSE(smallest);
   EXPECT_EQ(core.size(), 4U);  // deletion leaves an irreducible core, here also the smallest
+}
+
+// Twelve cups from eleven: plain backtracking tries some 10^8 assignments
+// before it rules it out. The budget stops it, and says so.
+TEST(FailureReason, ASearchPastItsNodeBudgetStopsUndecidedAndSaysSo) {
+  std::vector<ObjectEvidence> cups;
+  for (int i = 0; i < 11; ++i) cups.push_back(Evidence("cup_" + std::to_string(i), "cup"));
+  const TaskSpec spec = specFromYaml("roles:\n  - {id: cup, categories: [cup], cardinality: 12}");
+  GroundingSettings settings = configuredSettings();
+  settings.max_search_nodes = 10000;
+  const GroundingOutcome outcome = groundTask(spec, graphOf(cups), configuredPredicates(), settings, VerificationLevel::Binary, false);
+  EXPECT_FALSE(outcome.sufficient);
+  EXPECT_FALSE(outcome.count_complete);
+  EXPECT_EQ(outcome.search_nodes, 10000U);
+  ASSERT_EQ(outcome.reason.items.size(), 1U) << outcome.reason.text();
+  EXPECT_EQ(outcome.reason.items[0].kind, ReasonKind::SearchBudgetExhausted);
+  EXPECT_EQ(outcome.reason.items[0].roles.size(), 12U);
+  EXPECT_NE(outcome.reason.text().find("tried 10000 assignments, its budget (search.max_nodes)"), std::string::npos)
+      << outcome.reason.text();
+}
+
+TEST(FailureReason, ASubsetSearchPastItsNodeBudgetIsNoConflict) {
+  std::vector<ObjectEvidence> cups;
+  for (int i = 0; i < 7; ++i) cups.push_back(Evidence("cup_" + std::to_string(i), "cup"));
+  const TaskSpec spec = specFromYaml("roles:\n  - {id: cup, categories: [cup], cardinality: 8}");
+  const ObservedGraph graph = graphOf(cups);
+  const ExpandedTask task = expandRoles(spec);
+  const Verification v = verifyCandidates(spec, graph, configuredPredicates(), VerificationLevel::Binary, {});
+  bool smallest = true;
+  EXPECT_EQ(smallestConflict({spec, task, v, graph, configuredPredicates()}, 1000, smallest).size(), 8U);
+  EXPECT_TRUE(smallestConflict({spec, task, v, graph, configuredPredicates()}, 1000, smallest, 100).empty())
+      << "a search that ran out is no proof that a set has no assignment";
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ class Evidence {
     return *this;
   }
   Evidence& tip(const std::string& type, double size) {
-    e_.tip = {type, exact(size)};
+    e_.tip = {type, exact(size), {}};
     return *this;
   }
   Evidence& tip(const Tip& tip) {

@@ -13,6 +13,7 @@ const char* reasonKindName(ReasonKind kind) {
     case ReasonKind::UnaryCheckFailed: return "unary_check_failed";
     case ReasonKind::RelationUnsatisfied: return "relation_unsatisfied";
     case ReasonKind::AssignmentConflict: return "assignment_conflict";
+    case ReasonKind::SearchBudgetExhausted: return "search_budget_exhausted";
   }
   return "assignment_conflict";
 }
@@ -35,8 +36,10 @@ std::vector<std::string> FailureReason::unresolvedRoles() const {
 
 namespace {
 
-bool unsolvable(const GroundingProblem& problem, const std::vector<int>& subset) {
-  return groundRoles(problem, SearchMode::First, 1, &subset).count == 0;
+// Shown to have no assignment: a search stopped by its node limit shows nothing.
+bool unsolvable(const GroundingProblem& problem, const std::vector<int>& subset, uint64_t max_nodes) {
+  const GroundingSearch search = groundRoles(problem, SearchMode::First, {1, max_nodes}, &subset);
+  return search.count == 0 && !search.out_of_nodes;
 }
 
 // Visits subsets of {0..n-1} of size k in lexicographic order until `visit` returns true.
@@ -54,13 +57,13 @@ bool forEachSubset(int n, int k, Visit visit) {
   }
 }
 
-std::vector<int> deletionCore(const GroundingProblem& problem) {
+std::vector<int> deletionCore(const GroundingProblem& problem, uint64_t max_nodes) {
   std::vector<int> core(problem.task.instances.size());
   std::iota(core.begin(), core.end(), 0);
   for (size_t i = 0; i < core.size();) {
     std::vector<int> without = core;
     without.erase(without.begin() + static_cast<long>(i));
-    if (unsolvable(problem, without)) {
+    if (unsolvable(problem, without, max_nodes)) {
       core = std::move(without);
     } else {
       ++i;
@@ -156,7 +159,8 @@ std::string describeConflict(const GroundingProblem& problem, const std::vector<
 
 }  // namespace
 
-std::vector<int> smallestConflict(const GroundingProblem& problem, size_t budget, bool& is_smallest) {
+std::vector<int> smallestConflict(const GroundingProblem& problem, size_t budget, bool& is_smallest,
+                                  uint64_t max_search_nodes) {
   const int n = static_cast<int>(problem.task.instances.size());
   is_smallest = true;
   size_t searches = 0;
@@ -165,7 +169,7 @@ std::vector<int> smallestConflict(const GroundingProblem& problem, size_t budget
   for (int k = 1; k <= n && !over_budget; ++k) {
     const bool hit = forEachSubset(n, k, [&](const std::vector<int>& subset) {
       over_budget = ++searches > budget;
-      if (over_budget || !unsolvable(problem, subset)) return over_budget;
+      if (over_budget || !unsolvable(problem, subset, max_search_nodes)) return over_budget;
       found = subset;
       return true;
     });
@@ -174,17 +178,27 @@ std::vector<int> smallestConflict(const GroundingProblem& problem, size_t budget
   if (!over_budget) return {};  // every subset, the whole set included, has an assignment
   std::vector<int> all(problem.task.instances.size());
   std::iota(all.begin(), all.end(), 0);
-  if (!unsolvable(problem, all)) return {};
+  if (!unsolvable(problem, all, max_search_nodes)) return {};
   is_smallest = false;
-  return deletionCore(problem);
+  return deletionCore(problem, max_search_nodes);
 }
 
-FailureReason groundingFailureReason(const GroundingProblem& problem, const FailureReasonSettings& settings) {
+FailureReason groundingFailureReason(const GroundingProblem& problem, const FailureReasonSettings& settings,
+                                     const GroundingSearch& search) {
   FailureReason reason;
   explainSemantic(problem, settings, reason);
   explainUnary(problem, reason);
   explainRelations(problem, reason);
-  std::vector<int> core = smallestConflict(problem, settings.conflict_search_budget, reason.conflict_is_smallest);
+  if (search.out_of_nodes) {
+    std::vector<std::string> ids;
+    for (const auto& instance : problem.task.instances) ids.push_back(instance.id);
+    reason.items.push_back({ReasonKind::SearchBudgetExhausted, ids,
+                            "the assignment search tried " + std::to_string(search.nodes) +
+                                " assignments, its budget (search.max_nodes), and neither found a complete one nor ruled one out"});
+    return reason;
+  }
+  std::vector<int> core = smallestConflict(problem, settings.conflict_search_budget, reason.conflict_is_smallest,
+                                           settings.max_search_nodes);
   // A one-instance core is an empty candidate set, already explained above.
   if (core.size() >= 2) {
     std::vector<std::string> ids;

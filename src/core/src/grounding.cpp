@@ -41,8 +41,8 @@ bool evaluateSet(const GroundingProblem& problem, const InstanceSetConstraint& s
 
 class Solver {
  public:
-  Solver(const GroundingProblem& problem, SearchMode mode, uint64_t limit, const std::vector<int>* subset)
-      : problem_(problem), mode_(mode), limit_(limit), checks_sets_(problem.verification.level == VerificationLevel::Binary) {
+  Solver(const GroundingProblem& problem, SearchMode mode, const SearchLimits& limits, const std::vector<int>* subset)
+      : problem_(problem), mode_(mode), limits_(limits), checks_sets_(problem.verification.level == VerificationLevel::Binary) {
     const size_t n = problem.task.instances.size();
     variable_of_.assign(n, -1);
     for (size_t i = 0; i < n; ++i) {
@@ -214,6 +214,10 @@ class Solver {
     const std::vector<Word> saved(domains_);
     for (size_t c = 0; c < v.candidates->size() && !stopped_; ++c) {
       if (!testBit(v, c)) continue;
+      if (limits_.nodes > 0 && result_.nodes >= limits_.nodes) {
+        stopped_ = result_.out_of_nodes = true;
+        break;
+      }
       ++result_.nodes;
       assignment_[v.instance] = (*v.candidates)[c];
       if (forwardCheck(v, c)) search(depth + 1);
@@ -225,13 +229,13 @@ class Solver {
   void recordSolution() {
     ++result_.count;
     if (mode_ != SearchMode::Count) result_.solutions.push_back(assignment_);
-    const bool reached_limit = limit_ > 0 && result_.count >= limit_;
+    const bool reached_limit = limits_.solutions > 0 && result_.count >= limits_.solutions;
     if (mode_ == SearchMode::First || reached_limit) stopped_ = true;
   }
 
   const GroundingProblem& problem_;
   SearchMode mode_;
-  uint64_t limit_;
+  SearchLimits limits_;
   bool checks_sets_;
   std::vector<Variable> variables_;
   std::vector<int> variable_of_;             // instance -> variable, -1 outside the subset
@@ -245,9 +249,9 @@ class Solver {
 
 }  // namespace
 
-GroundingSearch groundRoles(const GroundingProblem& problem, SearchMode mode, uint64_t limit,
+GroundingSearch groundRoles(const GroundingProblem& problem, SearchMode mode, const SearchLimits& limits,
                             const std::vector<int>* subset) {
-  return Solver(problem, mode, limit, subset).run();
+  return Solver(problem, mode, limits, subset).run();
 }
 
 bool satisfiesAll(const GroundingProblem& problem, const std::vector<int>& objects) {

@@ -37,9 +37,9 @@ GroundingSettings GroundingSettings::fromDocument(const Json& document, const st
     settings.selection.confidence = numberInRange(section, "confidence_weight", 0, 1e6);
     settings.selection.margin = numberInRange(section, "margin_weight", 0, 1e6);
   });
-  readSection(root, "search", {"max_enumerated"}, [&](const FieldReader& section) {
-    const double limit = numberInRange(section, "max_enumerated", 1, 1e15);
-    settings.max_enumerated = static_cast<uint64_t>(limit);
+  readSection(root, "search", {"max_enumerated", "max_nodes"}, [&](const FieldReader& section) {
+    settings.max_enumerated = static_cast<uint64_t>(numberInRange(section, "max_enumerated", 1, 1e15));
+    settings.max_search_nodes = static_cast<uint64_t>(numberInRange(section, "max_nodes", 1, 1e15));
   });
   readSection(root, "failure_reason", {"conflict_search_budget"}, [&](const FieldReader& section) {
     const double budget = numberInRange(section, "conflict_search_budget", 0, 1e15);
@@ -58,7 +58,7 @@ GroundingOutcome groundTask(const TaskSpec& spec, const ObservedGraph& graph, co
   const ExpandedTask task = expandRoles(spec);
   outcome.verification = verifyCandidates(spec, graph, predicates, level, settings.verification);
   const GroundingProblem problem{spec, task, outcome.verification, graph, predicates};
-  GroundingSearch search = groundRoles(problem, SearchMode::All, settings.max_enumerated);
+  GroundingSearch search = groundRoles(problem, SearchMode::All, {settings.max_enumerated, settings.max_search_nodes});
   outcome.checks = outcome.verification.checks;
   outcome.checks.set_level += search.set_checks;
   outcome.count = search.count;
@@ -73,7 +73,8 @@ GroundingOutcome groundTask(const TaskSpec& spec, const ObservedGraph& graph, co
     }
     return outcome;
   }
-  outcome.reason = groundingFailureReason(problem, {settings.conflict_search_budget, graph.uninspectedRegions()});
+  outcome.reason = groundingFailureReason(
+      problem, {settings.conflict_search_budget, settings.max_search_nodes, graph.uninspectedRegions()}, search);
   return outcome;
 }
 

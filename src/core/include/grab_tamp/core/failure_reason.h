@@ -2,7 +2,8 @@
 // GroundingFailureReason (Delta, Algorithm 1 line 19), written for a person:
 // roles without a semantic candidate (the object may still be hidden), roles
 // whose candidates all fail a unary check, relations that no pair satisfies,
-// and a smallest set of role instances that cannot be assigned together.
+// a smallest set of role instances that cannot be assigned together, or that
+// the search ran out of its budget before it could tell.
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace grab_tamp::core {
 
-enum class ReasonKind { NoSemanticCandidate, UnaryCheckFailed, RelationUnsatisfied, AssignmentConflict };
+enum class ReasonKind { NoSemanticCandidate, UnaryCheckFailed, RelationUnsatisfied, AssignmentConflict, SearchBudgetExhausted };
 const char* reasonKindName(ReasonKind kind);
 
 struct ReasonItem {
@@ -29,13 +30,18 @@ struct FailureReason {
 
 struct FailureReasonSettings {
   size_t conflict_search_budget = 0;  // subset searches allowed before falling back to deletion
+  uint64_t max_search_nodes = 0;      // assignments tried per search (0: no bound)
   std::vector<std::string> uninspected_regions;
 };
 
-FailureReason groundingFailureReason(const GroundingProblem& problem, const FailureReasonSettings& settings);
+// Why `search`, over every role instance, found no assignment.
+FailureReason groundingFailureReason(const GroundingProblem& problem, const FailureReasonSettings& settings,
+                                     const GroundingSearch& search);
 
 // Instance indices of a smallest (or, past the budget, irreducible) subset
-// with no valid joint assignment; empty when every instance set is solvable.
-std::vector<int> smallestConflict(const GroundingProblem& problem, size_t budget, bool& is_smallest);
+// with no valid joint assignment; empty when no instance set is shown to
+// have none within `max_search_nodes` per search.
+std::vector<int> smallestConflict(const GroundingProblem& problem, size_t budget, bool& is_smallest,
+                                  uint64_t max_search_nodes = 0);
 
 }  // namespace grab_tamp::core

@@ -12,10 +12,17 @@ namespace grab_tamp::core {
 
 enum class SearchMode { First, All, Count };
 
+// Bounds on one search; 0 means no bound.
+struct SearchLimits {
+  uint64_t solutions = 0;  // stored (All) or counted (Count)
+  uint64_t nodes = 0;      // assignments tried
+};
+
 struct GroundingSearch {
   std::vector<std::vector<int>> solutions;  // object index per role instance (-1 outside the searched subset)
   uint64_t count = 0;                       // solutions found (all of them when `complete`)
-  bool complete = true;                     // false when the solution limit stopped the search
+  bool complete = true;                     // false when a limit stopped the search
+  bool out_of_nodes = false;                // the node limit stopped it: no solution found proves nothing
   uint64_t nodes = 0;                       // assignments tried
   size_t set_checks = 0;                    // set-level predicate evaluations
 };
@@ -29,9 +36,8 @@ struct GroundingProblem {
 };
 
 // Searches over all role instances, or only over `subset` (instance indices;
-// constraints touching other instances are ignored). `limit` bounds the
-// solutions stored (All) or counted (Count); 0 means no bound.
-GroundingSearch groundRoles(const GroundingProblem& problem, SearchMode mode, uint64_t limit = 0,
+// constraints touching other instances are ignored), within `limits`.
+GroundingSearch groundRoles(const GroundingProblem& problem, SearchMode mode, const SearchLimits& limits = {},
                             const std::vector<int>* subset = nullptr);
 
 // Whether a complete assignment satisfies every constraint, evaluated from

@@ -15,6 +15,7 @@ struct GroundingSettings {
   VerificationSettings verification;
   SelectionWeights selection;
   uint64_t max_enumerated = 0;  // groundings enumerated for selection (0: all)
+  uint64_t max_search_nodes = 0;  // assignments one search may try
   size_t conflict_search_budget = 0;
 
   // Reads config/grounding.yaml; every field is required.
