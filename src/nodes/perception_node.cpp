@@ -1,9 +1,9 @@
-// perception: the ~observe service. Keeps the latest images of every scene
-// camera (~views); a request waits for a fresh set of each requested view
+// perception: the ~observe service. A request subscribes to the cameras of
+// the views it asks for (~views, the scene cameras, by default; or of
+// ~look_views, the robot's head camera) while it lasts, so that the sim
+// bridge renders a camera only then; it waits for a fresh set of each
 // (stamped at or after the request), looks up the cameras' poses on tf, and
-// runs the detector and the geometry. A view of ~look_views (the robot's
-// head camera) is subscribed to only while a request asks for it, so that
-// it is rendered only then. Parameters: ~perception (config/perception.yaml,
+// runs the detector and the geometry. Parameters: ~perception (config/perception.yaml,
 // loaded as rosparams; ~detector overrides its backend), ~views,
 // ~look_views, ~seed, ~image_timeout (s, wall), ~world_frame.
 #include <pcl/console/print.h>
@@ -65,12 +65,11 @@ class PerceptionNode {
   PerceptionNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings,
                  std::unique_ptr<perception::ObservationPipeline> pipeline)
       : nh_(nh), settings_(std::move(settings)), pipeline_(std::move(pipeline)), tf_listener_(tf_buffer_) {
-    for (const auto& view : settings_.views) subscribeTo(view, subscribers_);
     if (settings_.needs_segmentation)
-      subscribers_.push_back(nh.subscribe<InstanceLabels>("/camera/instance_labels", 1, [this](const auto& m) {
+      labels_sub_ = nh.subscribe<InstanceLabels>("/camera/instance_labels", 1, [this](const auto& m) {
         std::lock_guard<std::mutex> lock(mutex_);
         labels_ = m;
-      }));
+      });
     service_ = private_nh.advertiseService("observe", &PerceptionNode::observe, this);
   }
 
@@ -98,14 +97,12 @@ class PerceptionNode {
   bool observe(Observe::Request& request, Observe::Response& response) {
     const ros::Time since = ros::Time::now();
     const std::vector<std::string> views = request.views.empty() ? settings_.views : request.views;
-    std::vector<ros::Subscriber> looking;  // the look views of this request, while it lasts
-    for (const auto& view : views)
-      if (known(settings_.look_views, view) && !known(settings_.views, view)) subscribeTo(view, looking);
     try {
-      std::vector<perception::SensorFrame> frames;
-      for (const auto& [view, streams] : waitForImages(views, since)) frames.push_back(frameOf(view, streams));
+      for (const auto& view : views)
+        if (!known(settings_.views, view) && !known(settings_.look_views, view))
+          throw perception::PerceptionError("unknown view '" + view + "' (this node knows ~views and ~look_views)");
       int n = 0;
-      for (auto& evidence : pipeline_->observe(frames, request.vocabulary)) {
+      for (auto& evidence : pipeline_->observe(capture(views, since), request.vocabulary)) {
         evidence.id = "observation_" + std::to_string(++n);
         response.objects.push_back(nodes::toMsg(evidence));
       }
@@ -119,10 +116,16 @@ class PerceptionNode {
     return true;
   }
 
+  // Subscribed to the views' cameras until their fresh images are in.
+  std::vector<perception::SensorFrame> capture(const std::vector<std::string>& views, const ros::Time& since) {
+    std::vector<ros::Subscriber> subscribers;
+    for (const auto& view : views) subscribeTo(view, subscribers);
+    std::vector<perception::SensorFrame> frames;
+    for (const auto& [view, streams] : waitForImages(views, since)) frames.push_back(frameOf(view, streams));
+    return frames;
+  }
+
   std::vector<std::pair<std::string, CameraStreams>> waitForImages(const std::vector<std::string>& views, const ros::Time& since) {
-    for (const auto& view : views)
-      if (!known(settings_.views, view) && !known(settings_.look_views, view))
-        throw perception::PerceptionError("unknown view '" + view + "' (this node knows ~views and ~look_views)");
     std::unique_lock<std::mutex> lock(mutex_);
     const auto ready = [&] {
       if (settings_.needs_segmentation && !labels_) return false;
@@ -175,7 +178,7 @@ class PerceptionNode {
   std::unique_ptr<perception::ObservationPipeline> pipeline_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::vector<ros::Subscriber> subscribers_;
+  ros::Subscriber labels_sub_;
   ros::ServiceServer service_;
   std::mutex mutex_;
   std::condition_variable fresh_;

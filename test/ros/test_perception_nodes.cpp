@@ -2,6 +2,7 @@
 // Kitchen k01 variant (dishes on the counter, utensils in the closed drawer
 // D1), before and after D1 is inspected. No test reads the simulator's state.
 #include <gtest/gtest.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -14,6 +15,7 @@
 #include <std_srvs/Empty.h>
 
 #include <algorithm>
+#include <set>
 
 #include "service_call.h"
 
@@ -38,6 +40,20 @@ UpdateGraph::Response update(const std::vector<ObjectEvidence>& objects, const s
   request.inspected_region = inspected;
   request.sequence = sequence;
   return callService<UpdateGraph>("/observed_graph/update", request);
+}
+
+// The nodes the master lists as subscribed to `topic`.
+std::set<std::string> subscribersOf(const std::string& topic) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  std::set<std::string> nodes;
+  if (!ros::master::execute("getSystemState", args, result, payload, true)) return nodes;
+  XmlRpc::XmlRpcValue& subscriptions = payload[1];
+  for (int i = 0; i < subscriptions.size(); ++i) {
+    if (static_cast<std::string>(subscriptions[i][0]) != topic) continue;
+    for (int j = 0; j < subscriptions[i][1].size(); ++j) nodes.insert(static_cast<std::string>(subscriptions[i][1][j]));
+  }
+  return nodes;
 }
 
 size_t countIn(const ObservedGraph& graph, const std::string& region) {
@@ -117,6 +133,14 @@ TEST(PerceptionNodes, AnUpdateCalledAgainWithItsSequenceIsAppliedOnce) {
   EXPECT_EQ(callService<GetGraph>("/observed_graph/get", {}).graph.step, first.graph.step);
   const auto next = update(seen.objects, "", 8);
   EXPECT_EQ(next.graph.step, first.graph.step + 1);
+}
+
+// The sim bridge renders a camera only while someone subscribes to it.
+TEST(PerceptionNodes, ACameraIsSubscribedToOnlyWhileAnObservationWaitsForIt) {
+  for (const char* topic : {"/camera/front/rgb/image_raw", "/camera/front/depth/image_raw", "/camera/head_camera/rgb/image_raw"})
+    EXPECT_FALSE(subscribersOf(topic).count("/perception")) << topic << " between observations";
+  ASSERT_TRUE(observe("").success);
+  EXPECT_FALSE(subscribersOf("/camera/front/rgb/image_raw").count("/perception")) << "after an observation";
 }
 
 TEST(PerceptionNodes, BadRequestsAreErrorsInTheResponse) {
