@@ -5,7 +5,8 @@
   <arg name="fm_endpoint" default="http://127.0.0.1:8000/v1" doc="chat-completions endpoint of the openai backend"/>
   <arg name="fm_model" default="Qwen/Qwen3.5-9B" doc="model name of the openai backend"/>
   <arg name="fm_specs_dir" default="specs" doc="offline backend: the folder of DOMAIN.yaml specs (relative to config/)"/>
-  <node pkg="grab_tamp" type="fm_spec_node" name="fm_spec" output="screen" required="true">
+  <arg name="required" default="true" doc="false: roslaunch keeps running when this node dies (a trial's coordinator reports it)"/>
+  <node pkg="grab_tamp" type="fm_spec_node" name="fm_spec" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find grab_tamp)/config/predicates.yaml" ns="predicate_config"/>
     <rosparam command="load" file="$(find grab_tamp)/config/fm.yaml" ns="fm_config"/>
     <param name="fm_config/backend" value="$(arg fm_backend)"/>

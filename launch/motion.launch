@@ -4,7 +4,8 @@
   <arg name="variant" default="k01_counter_and_d1" doc="the sim bridge's variant: its model is the collision world's"/>
   <arg name="seed" default="0" doc="the motions' sampling"/>
   <arg name="action_timeout" default="120.0" doc="wall seconds a single motion may take"/>
-  <node pkg="grab_tamp" type="motion_executor_node" name="motion_executor" output="screen">
+  <arg name="required" default="true" doc="false: roslaunch keeps running when this node dies (a trial's coordinator reports it)"/>
+  <node pkg="grab_tamp" type="motion_executor_node" name="motion_executor" output="screen" required="$(arg required)">
     <param name="scenes_dir" value="$(find grab_tamp)/scenes"/>
     <param name="domain" value="$(arg domain)"/>
     <param name="variant" value="$(arg variant)"/>

@@ -7,7 +7,7 @@
   <arg name="yolo_classes" default="" doc="yolo_world: its class list, one per line"/>
   <arg name="seed" default="0" doc="detection noise of the sim detector"/>
   <arg name="image_timeout" default="5.0" doc="wall seconds to wait for fresh images"/>
-  <arg name="required" default="true" doc="false: roslaunch keeps running when perception dies (the coordinator reports it)"/>
+  <arg name="required" default="true" doc="false: roslaunch keeps running when these nodes die (a trial's coordinator reports it)"/>
   <node pkg="grab_tamp" type="perception_node" name="perception" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find grab_tamp)/config/perception.yaml" ns="perception"/>
     <param name="perception/yolo_world/model" value="$(arg yolo_model)"/>
@@ -16,7 +16,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="image_timeout" value="$(arg image_timeout)"/>
   </node>
-  <node pkg="grab_tamp" type="observed_graph_node" name="observed_graph" output="screen" required="true">
+  <node pkg="grab_tamp" type="observed_graph_node" name="observed_graph" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find grab_tamp)/config/perception.yaml" ns="perception"/>
     <param name="scenes_dir" value="$(find grab_tamp)/scenes"/>
     <param name="domain" value="$(arg domain)"/>

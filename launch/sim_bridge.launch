@@ -9,7 +9,8 @@
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="depth_noise" default="0.001" doc="depth sensor noise, stddev in metres (seeded)"/>
   <param name="/use_sim_time" value="true"/>
-  <node pkg="grab_tamp" type="sim_bridge_node" name="sim_bridge" output="screen" required="true">
+  <arg name="required" default="true" doc="false: roslaunch keeps running when this node dies (a trial's coordinator reports it)"/>
+  <node pkg="grab_tamp" type="sim_bridge_node" name="sim_bridge" output="screen" required="$(arg required)">
     <param name="scenes_dir" value="$(find grab_tamp)/scenes"/>
     <param name="process_config" value="$(find grab_tamp)/scenes/process.yaml"/>
     <param name="domain" value="$(arg domain)"/>

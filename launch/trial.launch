@@ -21,11 +21,12 @@
   <arg name="record_images" default="true" doc="also record the cameras' RGB images, throttled to image_rate"/>
   <arg name="image_rate" default="1.0" doc="recorded RGB images per second of sim time, per camera"/>
   <arg name="rviz" default="false" doc="watch the trial in rviz (config/rviz/grab_tamp.rviz)"/>
-  <arg name="perception_required" default="true" doc="false: a dead perception node ends the trial as ERROR instead of stopping roslaunch"/>
+  <arg name="nodes_required" default="false" doc="true: roslaunch stops when any node dies; false: the coordinator ends the trial as ERROR, naming the node that died and its last log line"/>
   <arg name="call_timeout" default="60.0" doc="wall seconds any service call may take"/>
   <arg name="exit_with_coordinator" default="true" doc="false: the other nodes stay up after the trial (rostest)"/>
 
   <include file="$(find grab_tamp)/launch/sim_bridge.launch">
+    <arg name="required" value="$(arg nodes_required)"/>
     <arg name="domain" value="$(arg domain)"/>
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -35,19 +36,24 @@
     <arg name="domain" value="$(arg domain)"/>
     <arg name="detector" value="$(arg detector)"/>
     <arg name="seed" value="$(arg seed)"/>
-    <arg name="required" value="$(arg perception_required)"/>
+    <arg name="required" value="$(arg nodes_required)"/>
   </include>
   <include file="$(find grab_tamp)/launch/fm_spec.launch">
+    <arg name="required" value="$(arg nodes_required)"/>
     <arg name="fm_backend" value="$(arg fm_backend)"/>
     <arg name="fm_specs_dir" value="$(arg fm_specs_dir)"/>
     <arg name="fm_endpoint" value="$(arg fm_endpoint)"/>
     <arg name="fm_model" value="$(arg fm_model)"/>
   </include>
   <include file="$(find grab_tamp)/launch/grounding.launch">
+    <arg name="required" value="$(arg nodes_required)"/>
     <arg name="verification_level" value="$(arg verification_level)"/>
   </include>
-  <include file="$(find grab_tamp)/launch/planner.launch"/>
+  <include file="$(find grab_tamp)/launch/planner.launch">
+    <arg name="required" value="$(arg nodes_required)"/>
+  </include>
   <include if="$(eval arg('until') == 'execute' or arg('reobserve'))" file="$(find grab_tamp)/launch/motion.launch">
+    <arg name="required" value="$(arg nodes_required)"/>
     <arg name="domain" value="$(arg domain)"/>
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>

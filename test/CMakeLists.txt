@@ -133,6 +133,7 @@ add_rostest_gtest(test_trial ros/trial_infeasible.test ros/test_trial.cpp)
 add_rostest(ros/trial_feasible.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_planning_failure.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_perception_killed.test DEPENDENCIES test_trial)
+add_rostest(ros/trial_startup_death.test DEPENDENCIES test_trial)
 # The recorded bag and its replay into rviz under xvfb-run (Python: rosbag, screenshots).
 add_rostest(ros/trial_record.test DEPENDENCIES test_trial)
 # How scripts/sweep_plan.py judges a record against its variant file (Python, hand-made records).
@@ -140,7 +141,7 @@ add_rostest(ros/sweep_judge.test)
 add_rostest(ros/reobserve.test)
 # Every infeasible variant on disk, seed 0, refused for the cause its file states (scripts/sweep_plan.py).
 add_rostest(ros/variant_outcomes.test DEPENDENCIES test_trial)
-target_link_libraries(test_trial ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+target_link_libraries(test_trial grab_tamp_conversions ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 target_include_directories(test_trial PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(test_trial coordinator_node sim_bridge_node perception_node observed_graph_node fm_spec_node grounding_node
                  astar_planner_node motion_executor_node ${PROJECT_NAME}_generate_messages_cpp)

@@ -18,7 +18,8 @@
 // committed but not executed (PGC and NC need no execution). Before PLAN,
 // the regions opened only to look into, holding no object of phi*, are
 // closed again. Every transition is published on ~state with its evidence;
-// every call has a timeout, so a dead or hung node ends the trial as ERROR.
+// every call has a timeout, so a dead or hung node ends the trial as ERROR,
+// with the trial's nodes that no longer answer and the last line each logged.
 // The plan goes out latched on ~plan; ~markers shows the state, the closer
 // looks taken (where the head camera aimed) and the plan,
 // with the step being executed, over the scene in rviz.
@@ -33,6 +34,7 @@
 // before starting).
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <grab_tamp/CloseRegion.h>
@@ -53,12 +55,15 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "conversions.h"
 #include "grab_tamp/coordinator/closer_look.h"
 #include "grounding_markers.h"
 #include "markers.h"
+#include "node_pid.h"
 
 namespace {
 
@@ -106,13 +111,20 @@ struct NodeError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+const ros::WallDuration kLivenessCheckPeriod(2.0);  // while an action runs, how often its nodes are pinged
+
+// The nodes whose services and actions a trial calls.
+const std::vector<std::string> kTrialNodes{"/sim_bridge", "/fm_spec",       "/perception",     "/observed_graph",
+                                           "/grounding",  "/astar_planner", "/motion_executor"};
+
 class Coordinator {
  public:
   Coordinator(ros::NodeHandle& nh, ros::NodeHandle& private_nh, Settings settings)
       : nh_(nh), settings_(std::move(settings)), state_pub_(private_nh.advertise<TrialState>("state", 20, true)),
         result_pub_(private_nh.advertise<TrialResult>("result", 1, true)),
         plan_pub_(private_nh.advertise<Plan>("plan", 1, true)),
-        markers_pub_(private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)), tf_listener_(tf_buffer_) {}
+        markers_pub_(private_nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)),
+        log_sub_(nh.subscribe("/rosout", 100, &Coordinator::rememberLastLine, this)), tf_listener_(tf_buffer_) {}
 
   // Runs the trial to its outcome; returns it.
   std::string run() {
@@ -127,7 +139,8 @@ class Coordinator {
         state = next;
       }
     } catch (const NodeError& error) {
-      finish("ERROR", error.what());
+      const Json gone = record_["nodes_gone"] = nodesGone();
+      finish("ERROR", gone.empty() ? error.what() : describeGone(gone) + "; the trial stopped at: " + error.what());
     }
     record_["wall_seconds"] = secondsSince(start);
     record_["stage_seconds"] = stage_seconds_;
@@ -328,7 +341,7 @@ class Coordinator {
 
   LookResult lookAt(const coordinator::Look& look) {
     LookClient client(nh_, "/motion_executor/look", true);
-    if (!client.waitForServer(ros::Duration(settings_.call_timeout))) throw NodeError("motion_executor: its ~look action is not up");
+    if (!serverUpWithin(client, settings_.call_timeout)) throw NodeError("motion_executor: its ~look action is not up");
     LookGoal goal;
     goal.target.header.frame_id = kWorldFrame;
     goal.target.point.x = look.target[0];
@@ -337,7 +350,7 @@ class Coordinator {
     goal.distance = look.distance;
     goal.around = look.around;
     client.sendGoal(goal);
-    if (!finishedWithin(client, settings_.call_timeout)) {
+    if (!finishedWithin(client, settings_.call_timeout, "the look")) {
       client.cancelGoal();
       throw NodeError("motion_executor: the look did not finish within " + std::to_string(settings_.call_timeout) + " s");
     }
@@ -448,7 +461,7 @@ class Coordinator {
 
   State execute() {
     ExecuteClient client(nh_, "/motion_executor/execute_plan", true);
-    if (!client.waitForServer(ros::Duration(settings_.call_timeout))) throw NodeError("motion_executor: its action is not up");
+    if (!serverUpWithin(client, settings_.call_timeout)) throw NodeError("motion_executor: its action is not up");
     ExecutePlanGoal goal;
     goal.plan = plan_;
     client.sendGoal(goal, ExecuteClient::SimpleDoneCallback(), ExecuteClient::SimpleActiveCallback(),
@@ -456,7 +469,7 @@ class Coordinator {
                       executing_step_ = static_cast<int>(feedback->step);
                       publish(State::Execute, "step " + std::to_string(feedback->step + 1) + " (" + feedback->action + "): " + feedback->phase);
                     });
-    if (!finishedWithin(client, settings_.execution_timeout)) {
+    if (!finishedWithin(client, settings_.execution_timeout, "the plan's execution")) {
       client.cancelGoal();
       throw NodeError("motion_executor: the plan did not finish within " + std::to_string(settings_.execution_timeout) + " s");
     }
@@ -471,12 +484,30 @@ class Coordinator {
   }
 
   // actionlib's waits count ROS time, which is the simulator's clock here:
-  // a stalled simulator would never time out. This waits in wall seconds.
+  // a stalled or dead simulator would never time out. These wait in wall seconds.
   template <typename Client>
-  static bool finishedWithin(Client& client, double seconds) {
+  static bool serverUpWithin(Client& client, double seconds) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!client.isServerConnected()) {
+      if (ros::WallTime::now() > deadline || !ros::ok()) return false;
+      ros::WallDuration(0.05).sleep();
+    }
+    return true;
+  }
+
+  // An action's end, waited for no longer than the trial's nodes all answer:
+  // an action whose server, or the simulator under it, died would otherwise
+  // run to its timeout.
+  template <typename Client>
+  bool finishedWithin(Client& client, double seconds, const std::string& what) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    ros::WallTime next_check = ros::WallTime::now() + kLivenessCheckPeriod;
     while (!client.getState().isDone()) {
       if (ros::WallTime::now() > deadline || !ros::ok()) return false;
+      if (ros::WallTime::now() > next_check) {
+        if (!nodesGone().empty()) throw NodeError("a node died during " + what);
+        next_check = ros::WallTime::now() + kLivenessCheckPeriod;
+      }
       ros::WallDuration(0.05).sleep();
     }
     return true;
@@ -577,6 +608,34 @@ class Coordinator {
     }
   }
 
+  void rememberLastLine(const rosgraph_msgs::Log& line) {
+    std::lock_guard<std::mutex> lock(last_lines_mutex_);
+    last_lines_[line.name] = line.msg;
+  }
+
+  // The trial's nodes that no longer answer, each with the last line it
+  // logged: the call that failed may be to a node that waited on one of them.
+  Json nodesGone() {
+    Json gone = Json::array();
+    std::lock_guard<std::mutex> lock(last_lines_mutex_);
+    for (const auto& node : kTrialNodes) {
+      if (nodes::pidOf(node) > 0) continue;
+      const auto line = last_lines_.find(node);
+      gone.push_back({{"node", node.substr(1)}, {"last_log", line == last_lines_.end() ? "" : line->second}});
+    }
+    return gone;
+  }
+
+  static std::string describeGone(const Json& gone) {
+    std::string text;
+    for (const auto& node : gone) {
+      const std::string last = node["last_log"];
+      text += (text.empty() ? "" : "; ") + node["node"].get<std::string>() + " is gone" +
+              (last.empty() ? "" : " (it last logged: " + last + ")");
+    }
+    return text;
+  }
+
   void finish(const std::string& outcome, const std::string& reason) {
     record_["outcome"] = outcome;
     record_["reason"] = reason;
@@ -616,6 +675,9 @@ class Coordinator {
   static constexpr const char* kWorldFrame = "world";
   static constexpr double kStateHeight = 1.75, kPlanHeight = 1.0, kPlanBeside = 0.9, kLookMarkerSize = 0.06;  // metres
   ros::Publisher state_pub_, result_pub_, plan_pub_, markers_pub_;
+  ros::Subscriber log_sub_;
+  std::mutex last_lines_mutex_;
+  std::map<std::string, std::string> last_lines_;  // node -> the last line it logged on /rosout
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   int executing_step_ = -1;
@@ -694,7 +756,7 @@ int main(int argc, char** argv) {
   const std::string outcome = coordinator.run();
   std::printf("outcome: %s\n", outcome.c_str());
   std::fflush(stdout);
-  ros::Duration(0.5).sleep();  // let the latched result go out
+  ros::WallDuration(0.5).sleep();  // let the latched result go out (in wall time: the simulator may be gone)
   ros::shutdown();
   const bool reached_its_end = outcome.rfind(settings.until == "plan" ? "PLANNED" : "SUCCESS", 0) == 0;
   return reached_its_end ? 0 : 1;

@@ -1,5 +1,5 @@
 # Thin ROS nodes: parameters, topics and services around the core libraries.
-add_library(grab_tamp_conversions conversions.cpp grounding_markers.cpp)
+add_library(grab_tamp_conversions conversions.cpp grounding_markers.cpp node_pid.cpp)
 target_include_directories(grab_tamp_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${catkin_INCLUDE_DIRS})
 target_link_libraries(grab_tamp_conversions PUBLIC grab_tamp_core grab_tamp_planning ${catkin_LIBRARIES})
 add_dependencies(grab_tamp_conversions ${PROJECT_NAME}_generate_messages_cpp)

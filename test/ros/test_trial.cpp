@@ -6,15 +6,14 @@
 #include <grab_tamp/TrialResult.h>
 #include <grab_tamp/TrialState.h>
 
-#include <ros/network.h>
-#include <xmlrpcpp/XmlRpcClient.h>
-
 #include <chrono>
 #include <csignal>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
+
+#include "node_pid.h"
 
 namespace {
 
@@ -99,21 +98,6 @@ TEST(Trial, AGoalNoObjectCanMeetIsAPlanningFailureWithItsReason) {
 }
 
 // The pid a node reports over its XML-RPC API, or -1.
-int pidOf(const std::string& node) {
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, true)) return -1;
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
-  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
-  XmlRpc::XmlRpcValue pid_args, pid_result;
-  pid_args[0] = ros::this_node::getName();
-  if (!client.execute("getPid", pid_args, pid_result) || pid_result.size() < 3) return -1;
-  return static_cast<int>(pid_result[2]);
-}
-
 TEST(Trial, APerceptionNodeKilledMidTrialEndsItAsErrorWithinItsTimeout) {
   // Killed (SIGKILL, as a crash) once the first grounding asked for more regions.
   const double call_timeout = 10.0;  // trial_perception_killed.test
@@ -121,7 +105,7 @@ TEST(Trial, APerceptionNodeKilledMidTrialEndsItAsErrorWithinItsTimeout) {
   bool killed = false;
   const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_perception_killed", [&](const grab_tamp::TrialState& state) {
     if (killed || state.state != "VERIFY_AND_GROUND") return;
-    const int pid = pidOf("/perception");
+    const int pid = grab_tamp::nodes::pidOf("/perception");
     ASSERT_GT(pid, 0) << "no pid for /perception";
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     killed_at = std::chrono::steady_clock::now();
@@ -130,9 +114,26 @@ TEST(Trial, APerceptionNodeKilledMidTrialEndsItAsErrorWithinItsTimeout) {
   ASSERT_TRUE(killed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
   EXPECT_EQ(trial.result.outcome, "ERROR") << trial.result.reason;
-  EXPECT_EQ(trial.result.reason.rfind("perception: ", 0), 0u) << "the reason names another node: " << trial.result.reason;
+  EXPECT_EQ(trial.result.reason.rfind("perception is gone", 0), 0u) << "the reason names another node: " << trial.result.reason;
   EXPECT_LT(seconds, 2 * call_timeout + 10) << "the trial outlived its timeouts";
   EXPECT_FALSE(trial.record["regions_inspected"].empty()) << "the kill came before the first inspection";
+  // Named as gone, with what it last said, however the failed call reads.
+  ASSERT_EQ(trial.record["nodes_gone"].size(), 1u) << trial.record["nodes_gone"].dump();
+  EXPECT_EQ(trial.record["nodes_gone"][0]["node"], "perception");
+  const std::string last_log = trial.record["nodes_gone"][0]["last_log"];
+  EXPECT_EQ(last_log.rfind("perception: ", 0), 0u) << last_log;
+  EXPECT_EQ(trial.result.reason.rfind("perception is gone (it last logged: " + last_log + "); the trial stopped at: perception: ", 0), 0u)
+      << trial.result.reason;
+}
+
+TEST(Trial, ASimBridgeThatCannotStartIsNamedNotThePerceptionThatWaitedOnIt) {
+  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_startup_death");
+  EXPECT_EQ(trial.result.outcome, "ERROR") << trial.result.reason;
+  EXPECT_EQ(trial.result.reason.rfind("sim_bridge is gone", 0), 0u) << trial.result.reason;
+  std::set<std::string> gone;
+  for (const auto& node : trial.record["nodes_gone"]) gone.insert(node["node"].get<std::string>());
+  EXPECT_TRUE(gone.count("sim_bridge")) << trial.record["nodes_gone"].dump();
+  EXPECT_FALSE(gone.count("perception")) << "perception waited for images, and lives";
 }
 
 }  // namespace
