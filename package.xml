@@ -33,7 +33,6 @@
   <depend>nlohmann-json-dev</depend>
   <depend>libcurl</depend>
   <exec_depend>rosbag</exec_depend>
-  <exec_depend>topic_tools</exec_depend>
   <exec_depend>rviz</exec_depend>
   <depend>opencv</depend>
 

@@ -18,8 +18,10 @@
   <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
   <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="record" default="true" doc="record a rosbag of the trial"/>
-  <arg name="record_images" default="true" doc="also record the cameras' RGB images, throttled to image_rate"/>
-  <arg name="image_rate" default="1.0" doc="recorded RGB images per second of sim time, per camera"/>
+  <arg name="record_images" default="true" doc="also record the cameras' RGB previews, image_rate per second of sim time"/>
+  <arg name="image_rate" default="1.0" doc="recorded RGB images (and rviz's) per second of sim time, per camera"/>
+  <arg if="$(arg record_images)" name="recorded_images" value="/camera/front/rgb/preview /camera/left/rgb/preview /camera/right/rgb/preview"/>
+  <arg unless="$(arg record_images)" name="recorded_images" value=""/>
   <arg name="rviz" default="false" doc="watch the trial in rviz (config/rviz/grab_tamp.rviz)"/>
   <arg name="nodes_required" default="false" doc="true: roslaunch stops when any node dies; false: the coordinator ends the trial as ERROR, naming the node that died and its last log line"/>
   <arg name="call_timeout" default="60.0" doc="wall seconds any service call may take"/>
@@ -31,6 +33,7 @@
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="preview_rate" value="$(arg image_rate)"/>
   </include>
   <include file="$(find grab_tamp)/launch/perception.launch">
     <arg name="domain" value="$(arg domain)"/>
@@ -73,19 +76,10 @@
   </node>
 
   <group if="$(arg record)">
-    <group if="$(arg record_images)">
-      <node pkg="topic_tools" type="throttle" name="front_image_throttle"
-            args="messages /camera/front/rgb/image_raw $(arg image_rate) /camera/front/rgb/image_throttled"/>
-      <node pkg="topic_tools" type="throttle" name="left_image_throttle"
-            args="messages /camera/left/rgb/image_raw $(arg image_rate) /camera/left/rgb/image_throttled"/>
-      <node pkg="topic_tools" type="throttle" name="right_image_throttle"
-            args="messages /camera/right/rgb/image_raw $(arg image_rate) /camera/right/rgb/image_throttled"/>
-    </group>
     <node pkg="rosbag" type="record" name="trial_recorder"
-          args="-O $(arg output_dir)/trial.bag /coordinator/state /coordinator/result /coordinator/plan /coordinator/markers
+          args="--lz4 -O $(arg output_dir)/trial.bag /coordinator/state /coordinator/result /coordinator/plan /coordinator/markers
                 /grounding/result /grounding/markers /observed_graph/graph /observed_graph/markers /sim_bridge/robot_markers
-                /tf /tf_static /joint_states /clock /camera/front/camera_info /camera/left/camera_info /camera/right/camera_info
-                /camera/front/rgb/image_throttled /camera/left/rgb/image_throttled /camera/right/rgb/image_throttled"/>
+                /tf /tf_static /joint_states /clock $(arg recorded_images)"/>
   </group>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find grab_tamp)/config/rviz/grab_tamp.rviz"/>

@@ -19,7 +19,7 @@ PACKAGES=(
   libtrajectory-msgs-dev libstd-srvs-dev
   libactionlib-dev libactionlib-msgs-dev python3-actionlib-msgs libros-rosgraph-msgs-dev
   libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev libtf2-msgs-dev
-  rviz topic-tools colcon python3-colcon-ros python3-catkin-pkg
+  rviz colcon python3-colcon-ros python3-catkin-pkg
   # algorithms and data
   libeigen3-dev libmujoco-dev libpcl-dev libompl-dev libfcl-dev libopencv-dev
   libyaml-cpp-dev nlohmann-json3-dev libcurl4-openssl-dev

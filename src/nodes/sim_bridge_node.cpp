@@ -4,13 +4,14 @@
 // per scene camera and the robot's head_camera,
 // /camera/<view>/{rgb,depth,segmentation}/image_raw and camera_info, with
 // latched /camera/instance_labels for the segmentation (the sim detector's
-// input). A camera is rendered only while one of its topics has a
-// subscriber. Services ~reset, ~inspect_region (open and render),
+// input); /camera/<view>/rgb/preview, RGB without depth noise at
+// ~preview_rate, for rviz and the recorder. A camera is rendered only while
+// one of its topics has a subscriber. Services ~reset, ~inspect_region (open and render),
 // ~close_region, ~world_state (qpos, for the motion executor's collision
 // world) and ~goal_status (evaluation only); actions ~arm, ~base and ~head
 // (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
-// ~publish_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
+// ~publish_rate and ~preview_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
 // possible), ~process_config, ~depth_noise (stddev in metres, seeded).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -53,7 +54,7 @@ constexpr double kSettleSeconds = 0.4;   // sim time a trajectory holds its last
 struct Settings {
   std::string scenes_dir, domain, variant, process_config;
   int seed = 0, image_width = 0, image_height = 0;  // 0: the domain's image size
-  double publish_rate = 5.0, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
+  double publish_rate = 5.0, preview_rate = 1.0, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
 };
 
 geometry_msgs::TransformStamped transformMsg(const std::string& child, const double position[3], const double quaternion[4],
@@ -187,7 +188,8 @@ class SimBridge {
       outputs_.push_back({nh.advertise<sensor_msgs::Image>(base + "/rgb/image_raw", 2),
                           nh.advertise<sensor_msgs::Image>(base + "/depth/image_raw", 2),
                           nh.advertise<sensor_msgs::CameraInfo>(base + "/camera_info", 2),
-                          nh.advertise<sensor_msgs::Image>(base + "/segmentation/image_raw", 2)});
+                          nh.advertise<sensor_msgs::Image>(base + "/segmentation/image_raw", 2),
+                          nh.advertise<sensor_msgs::Image>(base + "/rgb/preview", 2)});
     }
     services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
     services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
@@ -202,7 +204,7 @@ class SimBridge {
 
   // Steps the world and publishes its state until shutdown.
   void run() {
-    double next_images = 0.0;
+    double next_images = 0.0, next_preview = 0.0;
     while (ros::ok()) {
       const auto wall_start = std::chrono::steady_clock::now();
       {
@@ -214,6 +216,10 @@ class SimBridge {
         if (world_->data()->time >= next_images) {
           publishImages();
           next_images = world_->data()->time + 1.0 / settings_.publish_rate;
+        }
+        if (world_->data()->time >= next_preview) {
+          publishPreviews();
+          next_preview = world_->data()->time + 1.0 / settings_.preview_rate;
         }
       }
       if (settings_.real_time_factor > 0)
@@ -318,6 +324,13 @@ class SimBridge {
       out.info.publish(cameraInfo(view.intrinsics, now(), frame));
       if (out.segmentation.getNumSubscribers() > 0)
         out.segmentation.publish(segmentationMsg(world_->instanceImage(view), view.intrinsics, now(), frame));
+    }
+  }
+
+  void publishPreviews() {
+    for (size_t i = 0; i < cameras_.size(); ++i) {
+      if (outputs_[i].preview.getNumSubscribers() == 0) continue;
+      outputs_[i].preview.publish(rgbMsg(world_->render(cameras_[i]), now(), cameras_[i] + "_optical_frame"));
     }
   }
 
@@ -493,8 +506,8 @@ class SimBridge {
   std::map<std::string, ActiveTrajectory> active_;  // by action: arm, base, head
   ros::Publisher clock_, joints_, instance_labels_, robot_markers_;
   struct CameraOutputs {
-    ros::Publisher rgb, depth, info, segmentation;
-    bool listened() const {
+    ros::Publisher rgb, depth, info, segmentation, preview;
+    bool listened() const {  // at publish_rate; the preview apart
       return rgb.getNumSubscribers() + depth.getNumSubscribers() + info.getNumSubscribers() + segmentation.getNumSubscribers() > 0;
     }
   };
@@ -523,13 +536,14 @@ int main(int argc, char** argv) {
   }
   settings.seed = private_nh.param("seed", 0);
   settings.publish_rate = private_nh.param("publish_rate", 5.0);
+  settings.preview_rate = private_nh.param("preview_rate", 1.0);
   settings.real_time_factor = private_nh.param("real_time_factor", 1.0);
   settings.seat_reach = private_nh.param("seat_reach", 1.0);
   settings.image_width = private_nh.param("image_width", 0);
   settings.image_height = private_nh.param("image_height", 0);
   settings.depth_noise = private_nh.param("depth_noise", 0.001);
-  if (settings.publish_rate <= 0 || settings.real_time_factor < 0 || settings.depth_noise < 0) {
-    ROS_FATAL("sim_bridge: ~publish_rate must be > 0, ~real_time_factor and ~depth_noise >= 0");
+  if (settings.publish_rate <= 0 || settings.preview_rate <= 0 || settings.real_time_factor < 0 || settings.depth_noise < 0) {
+    ROS_FATAL("sim_bridge: ~publish_rate and ~preview_rate must be > 0, ~real_time_factor and ~depth_noise >= 0");
     return 1;
   }
   try {

@@ -185,13 +185,12 @@ class TrialRecord(unittest.TestCase):
         self.assertGreaterEqual(self.counts.get("/tf_static", 0), 1)
         self.assertEqual(self.counts.get("/sim_bridge/robot_markers"), 1)
         for view in ("front", "left", "right"):
-            self.assertGreater(self.counts.get("/camera/%s/camera_info" % view, 0), 0, view)
-            images = self.counts.get("/camera/%s/rgb/image_throttled" % view, 0)
-            # Throttled from 5 to IMAGE_RATE per second of sim time.
+            images = self.counts.get("/camera/%s/rgb/preview" % view, 0)
+            # The sim bridge's previews, at IMAGE_RATE per second of sim time.
             self.assertGreaterEqual(images, 0.5 * IMAGE_RATE * published_seconds, view)
             self.assertLessEqual(images, 1.5 * IMAGE_RATE * published_seconds + 2, view)
-        self.assertNotIn("/camera/front/rgb/image_raw", self.counts)
-        self.assertNotIn("/camera/front/depth/image_raw", self.counts)
+        for topic in ("/camera/front/rgb/image_raw", "/camera/front/depth/image_raw", "/camera/front/camera_info"):
+            self.assertNotIn(topic, self.counts)
 
     def test_the_replay_draws_the_markers_in_rviz(self):
         workdir = tempfile.mkdtemp(prefix="grab_tamp_replay_")
