@@ -522,8 +522,9 @@ class Coordinator {
   }
 
   // A call that only reads, computes from its request alone or is applied
-  // once per sequence number may be made again: roscpp 1.15 can close a call's connection before its
-  // response is read (ros/ros_comm#1976), which looks like a dead node.
+  // once per sequence number may be made again: roscpp 1.15 can close a
+  // call's connection before its response is read (ros/ros_comm#1976),
+  // which looks like a dead node.
   enum class Repeatable { No, Yes };
 
   // Calls a service within the call timeout, from a thread, so that a node
@@ -544,7 +545,7 @@ class Coordinator {
       }
       if (answered.get()) return service->response;
       if (repeatable == Repeatable::No || attempt == 2) throw NodeError(node + ": calling " + name + " failed: its connection closed, or the node died");
-      ROS_WARN("coordinator: calling %s failed; it has no side effect, so it is called once more", name.c_str());
+      ROS_WARN("coordinator: calling %s failed; it may be repeated, so it is called once more", name.c_str());
     }
   }
 
@@ -616,10 +617,12 @@ class Coordinator {
   // The trial's nodes that no longer answer, each with the last line it
   // logged: the call that failed may be to a node that waited on one of them.
   Json nodesGone() {
+    std::vector<std::string> silent;
+    for (const auto& node : kTrialNodes)
+      if (nodes::pidOf(node) <= 0) silent.push_back(node);
     Json gone = Json::array();
     std::lock_guard<std::mutex> lock(last_lines_mutex_);
-    for (const auto& node : kTrialNodes) {
-      if (nodes::pidOf(node) > 0) continue;
+    for (const auto& node : silent) {
       const auto line = last_lines_.find(node);
       gone.push_back({{"node", node.substr(1)}, {"last_log", line == last_lines_.end() ? "" : line->second}});
     }
