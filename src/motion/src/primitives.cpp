@@ -20,6 +20,7 @@ constexpr double kSpotClearance = 0.02;
 // side or away: a stand that reaches the floor upright may be missing.
 const std::vector<double> kVesselLeans{0.0, -0.3, 0.3};
 constexpr double kThinnestBottom = 0.005;  // metres between a vessel's base and its inner floor, at least
+constexpr double kFloorStddevs = 2.0;      // a vessel's floor lies at most this many stddevs below its measured depth
 
 Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
 
@@ -239,12 +240,13 @@ class Pour : public Primitive {
 
 // How far below its rim a vessel's inner floor may lie: as deep as the
 // measured depth's uncertainty allows, short of the bottom. A stroke that
-// stops above the true floor stirs nothing; one sent a little deeper meets
-// the floor and stops there.
+// stops above the true floor stirs nothing; one sent deeper meets the floor
+// and stops there. A depth fused from views that saw no floor is short by
+// more than its stddev.
 double floorDepth(const core::ObjectEvidence& vessel) {
   if (!vessel.cavity.inner_depth) return heightOf(vessel) * 0.8;
   const core::Quantity& depth = *vessel.cavity.inner_depth;
-  return std::min(depth.value + depth.stddev, heightOf(vessel) - kThinnestBottom);
+  return std::min(depth.value + kFloorStddevs * depth.stddev, heightOf(vessel) - kThinnestBottom);
 }
 
 // Strokes (stir) or a single insertion (insert) of the held object's free
