@@ -16,6 +16,8 @@ grab_tamp/Measurement support_width
 grab_tamp/Measurement support_area
 grab_tamp/Measurement free_area
 string tip_type                      # driver tip, or fastener head drive
+string[] tip_read_types              # each tip type recognition read, with how often
+int32[] tip_read_counts              # (parallel arrays; empty where tip_type was read once)
 grab_tamp/Measurement tip_size
 grab_tamp/Measurement grasp_width
 grab_tamp/Measurement nominal_size   # a screw's shank diameter, a hole's width, as recognised

@@ -50,6 +50,9 @@ Json evidenceToJson(const grab_tamp::ObjectEvidence& e) {
                        {"width", measurementToJson(e.support_width)}, {"area", measurementToJson(e.support_area)},
                        {"free_area", measurementToJson(e.free_area)}};
   object["tip"] = {{"type", e.tip_type}, {"size", measurementToJson(e.tip_size)}};
+  if (e.tip_read_types.size() != e.tip_read_counts.size())
+    throw core::InputError({"ObjectEvidence '" + e.id + "': tip_read_types and tip_read_counts differ in length"});
+  for (size_t i = 0; i < e.tip_read_types.size(); ++i) object["tip"]["readings"][e.tip_read_types[i]] = e.tip_read_counts[i];
   object["grasp_width"] = measurementToJson(e.grasp_width);
   object["nominal_size"] = measurementToJson(e.nominal_size);
   return object;
@@ -82,6 +85,10 @@ grab_tamp::ObjectEvidence evidenceToMsg(const core::ObjectEvidence& e) {
   msg.support_area = measurementToMsg(e.support.area);
   msg.free_area = measurementToMsg(e.support.free_area);
   msg.tip_type = e.tip.type;
+  for (const auto& [type, count] : e.tip.readings) {
+    msg.tip_read_types.push_back(type);
+    msg.tip_read_counts.push_back(count);
+  }
   msg.tip_size = measurementToMsg(e.tip.size);
   msg.grasp_width = measurementToMsg(e.grasp_width);
   msg.nominal_size = measurementToMsg(e.nominal_size);

@@ -97,6 +97,24 @@ TEST(CloserLook, OfAnUnknownPairTheLessCertainObjectIsLookedAt) {
   EXPECT_EQ(look->unknown_predicates, std::vector<std::string>{"REACHES_BOTTOM"});
 }
 
+// A driver whose tip type was read once, against a screw read the same way
+// three times: the driver's reading is the one a look may overturn.
+TEST(CloserLook, OfAPairWhoseTypesDifferTheOneReadLessSurelyIsLookedAt) {
+  core::ObservedGraph graph;
+  graph.addRegion({"workbench", "surface", true, {}, true});
+  core::ObjectEvidence driver = object("driver_1", "workbench", {0.5, 0.9, 0.9}, 0.2);
+  driver.tip = {"flat", core::Quantity{0.002, 0.0001}, {}};
+  core::ObjectEvidence screw = object("screw_1", "workbench", {0.6, 0.9, 0.9}, 0.03);
+  screw.extents.length = core::Quantity{0.03, 0.01};  // much less certain in size
+  screw.tip = {"phillips", core::Quantity{0.002, 0.0001}, {{"phillips", 3}}};
+  graph.update({driver, screw});
+  RoleState screws{"screw", {"screw_1"}, {{"screw_1", "FITS_TOOL_HEAD"}}, {}, true, true};
+  RoleState drivers{"driver", {"driver_1"}, {{"driver_1", "FITS_TOOL_HEAD"}}, {}, true, true};
+  const auto look = nextLook(graph, {screws, drivers}, {}, {}, true, settings());
+  ASSERT_TRUE(look);
+  EXPECT_EQ(look->subject, "driver_1");
+}
+
 TEST(CloserLook, ALargeObjectIsLookedAtFromFartherAway) {
   core::ObservedGraph graph;
   graph.update({object("table_1", "", {2, 0, 0.3}, 0.2)});

@@ -110,6 +110,20 @@ TEST(ObservedGraph, ATipTypeReadOnceOtherwiseIsOutvotedAndATieLeavesItUnknown) {
   EXPECT_EQ(driver.tip.readings, (std::map<std::string, int>{{"flat", 3}, {"phillips", 4}}));
 }
 
+TEST(ObservedGraph, TipReadingsTravelInJsonAndMustAgreeWithTheType) {
+  const ObservedGraph graph = loadObservedGraph(std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/workshop_after_cabinet.json");
+  EXPECT_EQ(graph.findObject("screw_phillips_4")->tip.readings, (std::map<std::string, int>{{"phillips", 2}}));
+  EXPECT_EQ(graphToJson(graphFromJson(graphToJson(graph), "again")), graphToJson(graph));
+  const std::string errors = graphErrors(R"({"objects": [
+    {"id": "a", "label": "screw", "tip": {"type": "flat", "readings": {"phillips": 2, "flat": 1}}},
+    {"id": "b", "label": "screw", "tip": {"type": "flat", "readings": {"flat": 0}}},
+    {"id": "c", "label": "screw", "tip": {"type": "flat", "readings": ["flat"]}}]})");
+  for (const char* expected : {"objects[0].tip.type: 'flat' is not the type its readings settle on ('phillips')",
+                               "objects[1].tip.readings.flat: must be a positive count of readings",
+                               "objects[2].tip.readings: expected a map from tip type to how often it was read"})
+    EXPECT_NE(errors.find(expected), std::string::npos) << expected << "\n" << errors;
+}
+
 TEST(ObservedGraph, PlacedMeansInARegionTheFixtureARegionIsNamedAfterOrOnAnObject) {
   ObservedGraph graph;
   graph.addRegion({"workbench", "surface", true, {}, true});

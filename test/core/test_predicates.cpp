@@ -111,11 +111,25 @@ TEST(Predicates, NearSeatAndNearWorkpieceUsePlanarDistance) {
 }
 
 TEST(Predicates, FitsToolHeadNeedsTypeAndSize) {
-  const ObjectEvidence screw = Evidence("s", "screw").tip("phillips", 0.006);
+  const ObjectEvidence screw = Evidence("s", "screw").tip("phillips", 0.006, 3);
   EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver").tip("phillips", 0.0065), screw}), Truth::Satisfied);
   EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver").tip("phillips", 0.0066), screw}), Truth::Violated);
-  EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver").tip("flat", 0.006), screw}), Truth::Violated);
+  EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver").tip("flat", 0.006, 2), screw}), Truth::Violated);
   EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver"), screw}), Truth::Unknown);
+}
+
+// A type read once may be a misreading: the mismatch asks for another look.
+TEST(Predicates, ATipTypeNotSettledByItsReadingsDoesNotRefuteAFit) {
+  const ObjectEvidence screw = Evidence("s", "screw").tip("phillips", 0.006, 3);
+  const CheckResult once = check("FITS_TOOL_HEAD", {Evidence("d", "driver").tip("flat", 0.006), screw});
+  EXPECT_EQ(once.truth, Truth::Unknown);
+  EXPECT_NE(once.detail.find("'flat' vs 'phillips' differs, but one misreading may explain it"), std::string::npos)
+      << once.detail;
+  const Tip outvoted_by_one{"flat", core::Quantity{0.006, 0.0}, {{"flat", 2}, {"phillips", 1}}};
+  EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver").tip(outvoted_by_one), screw}), Truth::Unknown);
+  EXPECT_EQ(truthOf("FITS_TOOL_HEAD", {Evidence("d", "driver").tip("flat", 0.006, 3), Evidence("s", "screw").tip("phillips", 0.006)}),
+            Truth::Unknown)
+      << "the screw's head was read once";
 }
 
 TEST(Predicates, FitsInAllowsLittlePlay) {

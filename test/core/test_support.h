@@ -46,8 +46,10 @@ class Evidence {
     e_.support = {exact(height), exact(length), exact(width), exact(length * width), exact(free_area)};
     return *this;
   }
-  Evidence& tip(const std::string& type, double size) {
+  // A tip of `type` read `times` times.
+  Evidence& tip(const std::string& type, double size, int times = 1) {
     e_.tip = {type, exact(size), {}};
+    if (times > 1) e_.tip.readings = {{type, times}};
     return *this;
   }
   Evidence& tip(const Tip& tip) {

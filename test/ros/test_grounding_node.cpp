@@ -65,7 +65,11 @@ TEST(GroundingNode, ARelationNoPairSatisfiesComesBackWithItsClosestPair) {
   request.graph =
       nodes::toMsg(core::loadObservedGraph(std::string(GRAB_TAMP_CONFIG_DIR) + "/examples/workshop_after_cabinet.json"));
   for (auto& object : request.graph.objects)
-    if (object.id == "driver_phillips_2") object.tip_type = "torx";
+    if (object.id == "driver_phillips_2") {
+      object.tip_type = "torx";
+      object.tip_read_types = {"torx"};
+      object.tip_read_counts = {2};
+    }
   const Ground::Response response = call(request);
   ASSERT_TRUE(response.success) << response.message;
   EXPECT_FALSE(response.result.sufficient);

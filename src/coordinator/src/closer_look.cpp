@@ -23,9 +23,11 @@ std::vector<double> acrossIfStick(const core::ObjectEvidence& object, double min
   return {object.yaw + M_PI_2, object.yaw - M_PI_2};
 }
 
-// The largest standard deviation of the object's measured sizes relative to the size.
+// The largest standard deviation of the object's measured sizes relative to
+// the size; a tip type one misreading could change counts as a size as
+// uncertain as it is large.
 double relativeUncertainty(const core::ObjectEvidence& object) {
-  double largest = 0;
+  double largest = !object.tip.type.empty() && !core::tipTypeSettled(object.tip) ? 1.0 : 0.0;
   const auto& e = object.extents;
   for (const auto& q : {e.length, e.width, e.height, object.cavity.opening, object.cavity.inner_depth, object.support.height,
                         object.support.area, object.grasp_width})

@@ -54,6 +54,16 @@ void addTipReadings(Tip& tip, const std::map<std::string, int>& readings) {
   }
 }
 
+bool tipTypeSettled(const Tip& tip) {
+  constexpr int kSettlingMargin = 2;  // readings more than any other type
+  if (tip.type.empty()) return false;
+  int settled = 0, runner_up = 0;
+  for (const auto& [type, count] : typeReadings(tip))
+    if (type == tip.type) settled = count;
+    else runner_up = std::max(runner_up, count);
+  return settled - runner_up >= kSettlingMargin;
+}
+
 namespace {
 
 // Two measurements further apart than this many combined stddevs are not of

@@ -143,6 +143,27 @@ void readGroup(const FieldReader& parent, const std::string& key, const std::vec
   read(group);
 }
 
+// How often each tip type was read: {"phillips": 3, "flat": 1}.
+std::map<std::string, int> readTypeReadings(const FieldReader& tip) {
+  std::map<std::string, int> readings;
+  if (!tip.has("readings")) return readings;
+  FieldReader counts(tip.node().at("readings"), childPath(tip.path(), "readings"), tip.diagnostics());
+  if (!counts.isObject()) {
+    tip.diagnostics().add(counts.path(), "expected a map from tip type to how often it was read");
+    return readings;
+  }
+  for (const auto& [type, count] : counts.node().items()) {
+    const std::optional<long long> times = counts.optionalInteger(type);
+    if (!times) continue;
+    if (*times < 1 || *times > std::numeric_limits<int>::max()) {
+      tip.diagnostics().add(childPath(counts.path(), type), "must be a positive count of readings");
+      continue;
+    }
+    readings[type] = static_cast<int>(*times);
+  }
+  return readings;
+}
+
 ObjectEvidence readEvidence(const FieldReader& reader) {
   ObjectEvidence evidence;
   reader.rejectUnknownKeys({"id", "label", "score", "region", "views", "position", "yaw", "extents", "cavity",
@@ -174,8 +195,13 @@ ObjectEvidence readEvidence(const FieldReader& reader) {
     evidence.support = {readQuantity(group, "height"), readSize(group, "length"), readSize(group, "width"),
                         readSize(group, "area"), readSize(group, "free_area")};
   });
-  readGroup(reader, "tip", {"type", "size"}, [&](const FieldReader& group) {
-    evidence.tip = {group.optionalString("type", ""), readSize(group, "size")};
+  readGroup(reader, "tip", {"type", "size", "readings"}, [&](const FieldReader& group) {
+    evidence.tip = {group.optionalString("type", ""), readSize(group, "size"), readTypeReadings(group)};
+    Tip settled;
+    addTipReadings(settled, evidence.tip.readings);
+    if (!evidence.tip.readings.empty() && settled.type != evidence.tip.type)
+      group.diagnostics().add(childPath(group.path(), "type"),
+                              "'" + evidence.tip.type + "' is not the type its readings settle on ('" + settled.type + "')");
   });
   evidence.grasp_width = readSize(reader, "grasp_width");
   evidence.nominal_size = readSize(reader, "nominal_size");
@@ -200,6 +226,7 @@ Json evidenceToJson(const ObjectEvidence& e) {
   putQuantity(support, "free_area", e.support.free_area);
   if (!e.tip.type.empty()) tip["type"] = e.tip.type;
   putQuantity(tip, "size", e.tip.size);
+  if (!e.tip.readings.empty()) tip["readings"] = e.tip.readings;
   if (!extents.empty()) object["extents"] = extents;
   if (!cavity.empty()) object["cavity"] = cavity;
   if (!support.empty()) object["support"] = support;

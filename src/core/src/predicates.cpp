@@ -46,10 +46,16 @@ class Conditions {
   Conditions& atLeast(const std::string& what, const MaybeQuantity& lhs, const MaybeQuantity& rhs, const char* unit) {
     return compare(what, lhs, rhs, unit, ">=");
   }
-  Conditions& sameLabel(const std::string& what, const std::string& a, const std::string& b) {
-    if (a.empty() || b.empty()) return unknown("no " + what + " evidence");
-    if (a == b) return satisfied(what + " '" + a + "' matches", 1.0);
-    return violated(what + " '" + a + "' does not match '" + b + "'", -1.0);
+  // Recognition now and then reads another type than there is. Two readings
+  // that agree are unlikely both wrong; a disagreement is one misreading
+  // away, and refutes only once each side is read the same way more often.
+  Conditions& sameType(const std::string& what, const Tip& a, const Tip& b) {
+    if (a.type.empty() || b.type.empty()) return unknown("no " + what + " evidence");
+    const std::string both = what + " '" + a.type + "' vs '" + b.type + "'";
+    if (a.type == b.type) return satisfied(both + " matches", 1.0);
+    if (!tipTypeSettled(a) || !tipTypeSettled(b))
+      return unknown(both + " differs, but one misreading may explain it: another look may settle it");
+    return violated(both + " does not match", -1.0);
   }
 
   CheckResult result() const {
@@ -226,7 +232,7 @@ std::vector<PredicateDefinition> makeBuiltins() {
                   {"size_tolerance"},
                   [](const EvidenceList& o, const Params& p, double z) {
                     return Conditions(z)
-                        .sameLabel("tip type", o[0]->tip.type, o[1]->tip.type)
+                        .sameType("tip type", o[0]->tip, o[1]->tip)
                         .atMost("tip size difference", absoluteDifference(o[0]->tip.size, o[1]->tip.size),
                                 constant(p.at("size_tolerance")), "m")
                         .result();

@@ -58,6 +58,9 @@ struct Tip {              // drive feature: a driver's tip, or a fastener's head
 
 // Adds readings of the type to `tip` and settles its type on them.
 void addTipReadings(Tip& tip, const std::map<std::string, int>& readings);
+// Whether the tip's type is read more often than any other by a margin that
+// one misreading cannot undo.
+bool tipTypeSettled(const Tip& tip);
 
 struct ObjectEvidence {
   std::string id;
