@@ -123,6 +123,14 @@ TEST_F(ManipulationFailures, AnObjectOutOfReachIsAnIkFailure) {
   Manipulator manipulator(world.model(), settings, controller, 3);
   const Outcome picked = manipulator.pick(phantomCup(1.32, -0.5, 1.86));  // on top of wall cabinet C1
   EXPECT_EQ(picked.failure, Failure::IkFailure) << picked.detail;
+  // The reason tells what the search for a stand met: where to look next.
+  EXPECT_NE(picked.detail.find("no standing pose reaches a grasp of"), std::string::npos) << picked.detail;
+  EXPECT_NE(picked.detail.find("stands drawn, "), std::string::npos) << picked.detail;
+  EXPECT_NE(picked.detail.find(" free of the world in the driving posture, "), std::string::npos) << picked.detail;
+  const StandTally& tally = manipulator.lastStandSearch();
+  EXPECT_GT(tally.drawn, 0);
+  EXPECT_GE(tally.drawn, tally.free);
+  EXPECT_GE(tally.free, tally.in_reach);
 }
 
 TEST_F(ManipulationFailures, AGoalInsideTheCounterIsACollision) {

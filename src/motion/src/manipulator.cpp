@@ -121,8 +121,19 @@ bool Manipulator::withinReach(const Eigen::Isometry3d& pose) {
   return kinematics_->solveIk(further, kinematics_->restPosture(), settings_.ik, rng_).has_value();
 }
 
-bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
+std::string StandTally::describe() const {
+  std::string text = std::to_string(drawn) + " stands drawn, " + std::to_string(free) +
+                     " free of the world in the driving posture, " + std::to_string(in_reach) + " within reach of every pose";
+  for (size_t i = 0; i < failed_at.size(); ++i)
+    if (failed_at[i] > 0)
+      text += ", " + std::to_string(failed_at[i]) + " failing first at pose " + std::to_string(i + 1) + " of " +
+              std::to_string(failed_at.size());
+  return text;
+}
+
+bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks, StandTally* tally) {
   if (kinematics_->beyondReach(poses)) return false;  // most stands fail here, before any IK
+  if (tally) ++tally->in_reach;
   bool reachable = true;
   Eigen::VectorXd previous = kinematics_->restPosture();
   for (size_t i = 0; i < poses.size() && reachable; ++i) {
@@ -133,6 +144,7 @@ bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses,
                                            : kinematics_->solveIk(poses[i], previous, continuousIk(), rng_);
     reachable = q && (i < checks.ik_only_from || collisions_->armLinkContact(*q).first.empty()) && withinReach(poses[i]);
     if (q) previous = *q;
+    if (!reachable && tally) ++tally->failed_at[i];
   }
   if (checks.zone) collisions_->stopIgnoring();
   return reachable;
@@ -141,6 +153,7 @@ bool Manipulator::reachableFromHere(const std::vector<Eigen::Isometry3d>& poses,
 std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading,
                                                  const PoseChecks& checks) {
   sync();
+  stand_tally_ = StandTally{0, 0, 0, std::vector<int>(poses.size(), 0)};
   const BasePose kept = kinematics_->base();
   const Eigen::VectorXd arm = kinematics_->arm();
   const bool here = reachableFromHere(poses, checks);  // no drive when the base already stands well
@@ -154,14 +167,15 @@ std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isome
   const Eigen::VectorXd driving = drivingPosture(arm);
   // Half the draws behind the hand's heading, half from all round (a
   // heading along the counter leaves no room behind it), facing the point.
-  for (int draw = 0, tried = 0; draw < kStandingDraws && tried < kStandingSamples && !found; ++draw) {
+  while (stand_tally_.drawn < kStandingDraws && stand_tally_.free < kStandingSamples && !found) {
+    const int draw = stand_tally_.drawn++;
     const double a = draw % 2 ? anywhere(rng_) : heading + turn(rng_), d = distance(rng_), side = lateral(rng_);
     const BasePose base{point.x() - d * std::cos(a) - side * std::sin(a), point.y() - d * std::sin(a) + side * std::cos(a),
                         std::remainder(a + turn(rng_), 2 * M_PI)};
     kinematics_->setBase(base);
     if (collisions_->armInCollision(driving)) continue;
-    ++tried;
-    if (reachableFromHere(poses, checks)) found = base;
+    ++stand_tally_.free;
+    if (reachableFromHere(poses, checks, &stand_tally_)) found = base;
   }
   kinematics_->setBase(kept);
   kinematics_->setArm(arm);
@@ -527,13 +541,17 @@ Outcome Manipulator::straightSteps(const Eigen::Isometry3d& to, Way way, std::ve
   return {};
 }
 
+Outcome Manipulator::noStandReaches(const std::string& what) const {
+  return failed(Failure::IkFailure, "no standing pose reaches " + what + " (" + stand_tally_.describe() + ")");
+}
+
 Outcome Manipulator::standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading, size_t ik_only_from) {
   // The base stops a little off its goal; where that leaves the first pose
   // out of reach, the stand is chosen again from where it stopped.
-  Outcome reached = failed(Failure::IkFailure, "no standing pose reaches the motion's hand poses");
+  Outcome reached = noStandReaches("the motion's hand poses");
   for (int attempt = 0; attempt < kStandAttempts && reached.failure == Failure::IkFailure; ++attempt) {
     const auto stand = standingPose(hands, heading, {nullptr, ik_only_from});
-    if (!stand) return failed(Failure::IkFailure, "no standing pose reaches the motion's hand poses");
+    if (!stand) return noStandReaches("the motion's hand poses");
     if (Outcome driven = driveBase(*stand); !driven) return driven;
     reached = moveArmToPose(hands.front());
   }
@@ -557,7 +575,8 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
   for (const Grasp& grasp : candidates) widest = std::max(widest, grasp.width);
   const double preshape = std::min(grasps_.open_width, widest + grasps_.preshape_clearance);
   controller_.open(preshape);
-  Outcome last = failed(Failure::IkFailure, "no standing pose reaches a grasp of " + object.id);
+  Outcome last = noStandReaches("a grasp of " + object.id);
+  bool stood = false;
   for (const Grasp& grasp : candidates) {
     Eigen::Isometry3d lifted = grasp.hand;
     lifted.translation().z() += kLift;
@@ -566,7 +585,11 @@ Outcome Manipulator::pick(const core::ObjectEvidence& object) {
     // and on the straight way in, not on the way to the pre-grasp.
     const GraspZone zone{centre, half, 1};
     const auto stand = standingPose({grasp.pregrasp, grasp.hand, lifted}, headingOf(approach), {&zone});
-    if (!stand) continue;
+    if (!stand) {
+      if (!stood) last = noStandReaches("a grasp of " + object.id);
+      continue;
+    }
+    stood = true;
     if (Outcome driven = driveBase(*stand); !driven) return driven;
     // Where the base stopped, a little off its goal, this candidate may no
     // longer be free: the next one is tried from here.
@@ -635,14 +658,19 @@ Outcome Manipulator::place(const Eigen::Vector3d& bottom) {
   // released a little higher. At the edge of the arm's reach, it comes down
   // from less high. Where the base stopped off its stand and the arm no
   // longer reaches, the next height is tried from where it stands.
-  Outcome last = failed(Failure::IkFailure, "no standing pose reaches the place for " + held_);
+  Outcome last = noStandReaches("the place for " + held_);
+  bool stood = false;
   for (size_t k = 0; k < std::size(kReleaseClearances) * std::size(kLowerings); ++k) {
     Eigen::Isometry3d release_pose = grasp_hand_;
     release_pose.translation() = bottom + Eigen::Vector3d(0, 0, held_height_ + kReleaseClearances[k % std::size(kReleaseClearances)]);
     Eigen::Isometry3d above = release_pose;
     above.translation().z() += kLowerings[k / std::size(kReleaseClearances)];
     const auto stand = standingPose({above, release_pose}, headingOf(release_pose.linear().col(0)), {&zone});
-    if (!stand) continue;
+    if (!stand) {
+      if (!stood) last = noStandReaches("the place for " + held_);
+      continue;
+    }
+    stood = true;
     if (Outcome driven = driveBase(*stand); !driven) return driven;
     Outcome lowered = moveArmBeforeStraight(above, release_pose);
     if (lowered) {

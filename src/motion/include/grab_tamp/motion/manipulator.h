@@ -69,6 +69,16 @@ struct PoseChecks {
   size_t ik_only_from = std::numeric_limits<size_t>::max();
 };
 
+// What a search for a standing pose met, for the reason it failed: the
+// stands drawn, those where the robot stood free of the world, those within
+// reach of every pose, and for each hand pose how many of the latter first
+// failed there (no IK solution, or one in collision).
+struct StandTally {
+  int drawn = 0, free = 0, in_reach = 0;
+  std::vector<int> failed_at;
+  std::string describe() const;
+};
+
 class Manipulator {
  public:
   Manipulator(const mjModel* model, MotionSettings settings, Controller& controller, unsigned seed);
@@ -79,6 +89,8 @@ class Manipulator {
   // approaches in), facing it.
   std::optional<BasePose> standingPose(const std::vector<Eigen::Isometry3d>& poses, double heading,
                                        const PoseChecks& checks = {});
+  // What the last standingPose met among the stands it drew.
+  const StandTally& lastStandSearch() const { return stand_tally_; }
   Outcome driveBase(const BasePose& goal);
   // Whether the robot, its arm in the driving posture, stands free of the world at `base`.
   bool standsFree(const BasePose& base);
@@ -175,9 +187,11 @@ class Manipulator {
   // Whether the arm can move from `from` to `to` where the robot stands.
   bool armGoesFromTo(const Eigen::VectorXd& from, const Eigen::VectorXd& to);
   bool withinReach(const Eigen::Isometry3d& pose);
-  bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
+  bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks, StandTally* tally = nullptr);
   std::optional<BasePose> rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
   void remember(const BasePose& stand);
+  // The failure of a search for a stand that reaches `what`, with what the last search met.
+  Outcome noStandReaches(const std::string& what) const;
   Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
                         size_t ik_only_from = std::numeric_limits<size_t>::max());
   Outcome followArmPath(const std::vector<Eigen::VectorXd>& waypoints, double speed_fraction);
@@ -198,6 +212,7 @@ class Manipulator {
   Eigen::Isometry3d grasp_hand_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d hand_in_object_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::VectorXd> last_straight_;  // the arm's steps of the last straight hand motion
+  StandTally stand_tally_;
   Eigen::Vector3d way_in_ = Eigen::Vector3d::UnitX();  // the grasp's way in, in the hand's frame: a release backs out along it
   Eigen::Vector3d released_at_ = Eigen::Vector3d::Zero();
   bool lifted_ = false;  // the held object was lifted where it was grasped
