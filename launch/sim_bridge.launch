@@ -9,6 +9,7 @@
   <arg name="image_height" default="0"/>
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="depth_noise" default="0.001" doc="depth sensor noise, stddev in metres (seeded)"/>
+  <arg name="pause_when_idle" default="true" doc="step the world only while a trajectory or the gripper moves the robot (lockstep: the same trial each time); false steps it always"/>
   <param name="/use_sim_time" value="true"/>
   <arg name="required" default="true" doc="false: roslaunch keeps running when this node dies (a trial's coordinator reports it)"/>
   <node pkg="grab_tamp" type="sim_bridge_node" name="sim_bridge" output="screen" required="$(arg required)">
@@ -23,5 +24,6 @@
     <param name="image_height" value="$(arg image_height)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="depth_noise" value="$(arg depth_noise)"/>
+    <param name="pause_when_idle" value="$(arg pause_when_idle)"/>
   </node>
 </launch>

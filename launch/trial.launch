@@ -17,6 +17,7 @@
   <arg name="reobserve" default="true" doc="take closer looks with the head camera at what the grounding left unknown (REOBSERVE)"/>
   <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
   <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
+  <arg name="pause_when_idle" default="true" doc="the world steps only while the robot moves, not while nodes think: a variant and seed give the same trial"/>
   <arg name="record" default="true" doc="record a rosbag of the trial"/>
   <arg name="record_images" default="true" doc="also record the cameras' RGB previews, image_rate per second of sim time"/>
   <arg name="image_rate" default="1.0" doc="recorded RGB images (and rviz's) per second of sim time, per camera"/>
@@ -33,6 +34,7 @@
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="pause_when_idle" value="$(arg pause_when_idle)"/>
     <arg name="preview_rate" value="$(arg image_rate)"/>
   </include>
   <include file="$(find grab_tamp)/launch/perception.launch">

@@ -475,12 +475,30 @@ class Coordinator {
     }
     const auto result = client.getResult();
     record_["recoveries"] = result->recoveries;
+    recordSteps(result->steps);
     record_["goals_in_simulator"] = goalsInSimulator();
     if (result->success) finish("SUCCESS", "");
     else
       finish("EXECUTION_FAILURE", "step " + std::to_string(result->failed_step + 1) + " (" +
                                       plan_.steps.at(std::min<size_t>(result->failed_step, plan_.steps.size() - 1)).action + "): " + result->reason);
     return State::Done;
+  }
+
+  // Each step's attempts and times, and where EXECUTE's wall time went.
+  void recordSteps(const std::vector<StepRecord>& steps) {
+    Json records = Json::array();
+    double sim = 0, wall = 0, moving = 0;
+    for (const auto& step : steps) {
+      records.push_back({{"step", step.step + 1}, {"action", step.action}, {"success", static_cast<bool>(step.success)},
+                         {"attempts", step.attempts}, {"sim_seconds", step.sim_seconds}, {"wall_seconds", step.wall_seconds},
+                         {"motion_wall_seconds", step.motion_wall_seconds}});
+      sim += step.sim_seconds;
+      wall += step.wall_seconds;
+      moving += step.motion_wall_seconds;
+    }
+    record_["steps"] = records;
+    record_["execution_seconds"] = {{"simulated", sim}, {"wall", wall}, {"wall_simulator_moving", moving},
+                                    {"wall_choosing_motions", wall - moving}};
   }
 
   // actionlib's waits count ROS time, which is the simulator's clock here:

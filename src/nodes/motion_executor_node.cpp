@@ -41,6 +41,7 @@ using ExecuteServer = actionlib::SimpleActionServer<ExecutePlanAction>;
 using LookServer = actionlib::SimpleActionServer<LookAction>;
 
 constexpr double kConnectSeconds = 10.0;
+constexpr int kStateAttempts = 3;  // calls of ~world_state before the sim bridge counts as gone
 constexpr const char* kWorldFrame = "world";
 
 struct Settings {
@@ -88,13 +89,26 @@ class BridgeController : public motion::Controller {
     return done;
   }
 
-  std::vector<double> worldState() override {
-    GetWorldState call;
-    if (!state_.call(call) || !call.response.success) throw motion::MotionError("the sim bridge's world_state does not answer");
-    return call.response.qpos;
-  }
+  std::vector<double> worldState() override { return askWorldState().qpos; }
+
+  // Seconds of physics the simulator has stepped.
+  double simTime() { return askWorldState().sim_time; }
+
+  // Wall seconds spent waiting on the simulator to carry out trajectories and grips.
+  double motionWallSeconds() const { return motion_wall_seconds_; }
 
  private:
+  GetWorldState::Response askWorldState() {
+    // Read-only, so asked again: roscpp can close a call's connection before
+    // its response is read (ros/ros_comm#1976).
+    for (int attempt = 0; attempt < kStateAttempts; ++attempt) {
+      GetWorldState call;
+      if (state_.call(call) && call.response.success) return call.response;
+      ros::WallDuration(0.05).sleep();
+    }
+    throw motion::MotionError("the sim bridge's world_state does not answer (asked " + std::to_string(kStateAttempts) + " times)");
+  }
+
   template <typename Service>
   static bool callOn(ros::ServiceClient& client, const std::string& region, std::string& message) {
     Service call;
@@ -107,17 +121,23 @@ class BridgeController : public motion::Controller {
   template <typename Client, typename Goal>
   void send(Client& client, const Goal& goal, const std::string& what) {
     client.sendGoal(goal);
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_);
-    while (!client.waitForResult(ros::Duration(0.01))) {
+    const ros::WallTime start = ros::WallTime::now(), deadline = start + ros::WallDuration(timeout_);
+    const auto count = [&] { motion_wall_seconds_ += (ros::WallTime::now() - start).toSec(); };
+    // Polled in wall time: the sim clock does not count the motion's time alone.
+    while (!client.getState().isDone()) {
+      ros::WallDuration(0.002).sleep();
       if (preempted_() || !ros::ok()) {
         client.cancelGoal();
+        count();
         throw motion::MotionCancelled("preempted during " + what);
       }
       if (ros::WallTime::now() > deadline) {
         client.cancelGoal();
+        count();
         throw motion::MotionError(what + " did not finish within " + std::to_string(timeout_) + " s");
       }
     }
+    count();
   }
 
   void follow(TrajectoryClient& client, const std::vector<std::string>& joints, const std::vector<motion::TimedPoint>& trajectory) {
@@ -145,6 +165,33 @@ class BridgeController : public motion::Controller {
   ros::ServiceClient inspect_, close_, state_;
   std::function<bool()> preempted_;
   double timeout_;
+  double motion_wall_seconds_ = 0;
+};
+
+// Where one step's time went, from its start to record().
+class StepClock {
+ public:
+  explicit StepClock(BridgeController& controller)
+      : controller_(controller), sim_start_(controller.simTime()), wall_start_(ros::WallTime::now()),
+        motion_start_(controller.motionWallSeconds()) {}
+
+  StepRecord record(int step, const std::string& action, bool success, int attempts) const {
+    StepRecord record;
+    record.step = step;
+    record.action = action;
+    record.success = success;
+    record.attempts = attempts;
+    record.sim_seconds = controller_.simTime() - sim_start_;
+    record.wall_seconds = (ros::WallTime::now() - wall_start_).toSec();
+    record.motion_wall_seconds = controller_.motionWallSeconds() - motion_start_;
+    return record;
+  }
+
+ private:
+  BridgeController& controller_;
+  double sim_start_;
+  ros::WallTime wall_start_;
+  double motion_start_;
 };
 
 class MotionExecutor {
@@ -191,11 +238,16 @@ class MotionExecutor {
         ROS_INFO("motion_executor: step %d/%zu: (%s %s)", step + 1, goal.plan.steps.size(), planned.action.c_str(),
                  core::joined(planned.args, " ").c_str());
         const size_t recovered = executor.recoveries().size();
+        const StepClock clock(controller_);
         const motion::Outcome outcome = executor.execute(planned.action, planned.args);
         for (size_t i = recovered; i < executor.recoveries().size(); ++i) {
           result.recoveries.push_back("step " + std::to_string(step + 1) + " (" + planned.action + "): " + executor.recoveries()[i]);
           ROS_WARN("motion_executor: %s", result.recoveries.back().c_str());
         }
+        result.steps.push_back(clock.record(step, planned.action, static_cast<bool>(outcome),
+                                            static_cast<int>(executor.recoveries().size() - recovered) + 1));
+        ROS_INFO("motion_executor: step %d took %.1f s simulated, %.1f s of wall time (%.1f s of it the simulator moving)", step + 1,
+                 result.steps.back().sim_seconds, result.steps.back().wall_seconds, result.steps.back().motion_wall_seconds);
         if (!outcome) return fail(result, step, std::string(motion::toString(outcome.failure)) + ": " + outcome.detail);
       }
       result.success = true;

@@ -6,13 +6,19 @@
 // latched /camera/instance_labels for the segmentation (the sim detector's
 // input); /camera/<view>/rgb/preview, RGB without depth noise at
 // ~preview_rate, for rviz and the recorder. A camera is rendered only while
-// one of its topics has a subscriber. Services ~reset, ~inspect_region (open and render),
+// one of its topics has a subscriber, and at once for a new subscriber.
+// With ~pause_when_idle (the default) the physics steps only while something
+// moves the robot (a trajectory, the gripper), so what a trial does to the
+// world does not depend on how long the other nodes think. The clock goes on
+// meanwhile, in wall time, with the state republished, as a robot standing
+// still would: ROS timeouts and tf lookups work as ever. Services ~reset, ~inspect_region (open and render),
 // ~close_region, ~world_state (qpos, for the motion executor's collision
 // world) and ~goal_status (evaluation only); actions ~arm, ~base and ~head
 // (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
 // ~publish_rate and ~preview_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
-// possible), ~process_config, ~depth_noise (stddev in metres, seeded).
+// possible), ~pause_when_idle, ~process_config, ~depth_noise (stddev in
+// metres, seeded by the seed, the camera and the sim time).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
@@ -37,6 +43,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "grab_tamp/sim/goal_checker.h"
@@ -50,11 +57,15 @@ using namespace grab_tamp;
 
 constexpr double kControlPeriod = 0.02;  // seconds of sim time per published state
 constexpr double kSettleSeconds = 0.4;   // sim time a trajectory holds its last point before it succeeds
+constexpr double kGripSeconds = 0.5;     // sim time the fingers take to open or close
+constexpr auto kIdlePoll = std::chrono::milliseconds(2);  // wall time between looks at a paused world's requests
+constexpr double kIdleStatePeriod = 0.05;  // seconds between the states a paused world republishes
 
 struct Settings {
   std::string scenes_dir, domain, variant, process_config;
   int seed = 0, image_width = 0, image_height = 0;  // 0: the domain's image size
   double publish_rate = 5.0, preview_rate = 1.0, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
+  bool pause_when_idle = true;
 };
 
 geometry_msgs::TransformStamped transformMsg(const std::string& child, const double position[3], const double quaternion[4],
@@ -183,13 +194,15 @@ class SimBridge {
     load(settings_.variant, static_cast<unsigned>(settings_.seed));
     cameras_ = world_->domain().cameras;
     cameras_.push_back(sim::kHeadCamera);
-    for (const auto& camera : cameras_) {
-      const std::string base = "/camera/" + camera;
-      outputs_.push_back({nh.advertise<sensor_msgs::Image>(base + "/rgb/image_raw", 2),
-                          nh.advertise<sensor_msgs::Image>(base + "/depth/image_raw", 2),
-                          nh.advertise<sensor_msgs::CameraInfo>(base + "/camera_info", 2),
-                          nh.advertise<sensor_msgs::Image>(base + "/segmentation/image_raw", 2),
-                          nh.advertise<sensor_msgs::Image>(base + "/rgb/preview", 2)});
+    for (size_t i = 0; i < cameras_.size(); ++i) {
+      const std::string base = "/camera/" + cameras_[i];
+      const auto images = [this, i](const ros::SingleSubscriberPublisher&) { newListener(i, new_image_listeners_); };
+      const auto previews = [this, i](const ros::SingleSubscriberPublisher&) { newListener(i, new_preview_listeners_); };
+      outputs_.push_back({nh.advertise<sensor_msgs::Image>(base + "/rgb/image_raw", 2, images),
+                          nh.advertise<sensor_msgs::Image>(base + "/depth/image_raw", 2, images),
+                          nh.advertise<sensor_msgs::CameraInfo>(base + "/camera_info", 2, images),
+                          nh.advertise<sensor_msgs::Image>(base + "/segmentation/image_raw", 2, images),
+                          nh.advertise<sensor_msgs::Image>(base + "/rgb/preview", 2, previews)});
     }
     services_.push_back(private_nh.advertiseService("reset", &SimBridge::reset, this));
     services_.push_back(private_nh.advertiseService("inspect_region", &SimBridge::inspect, this));
@@ -202,27 +215,45 @@ class SimBridge {
     gripper_.start();
   }
 
-  // Steps the world and publishes its state until shutdown.
+  // Steps the world while it has to (or always), lets the clock run on while
+  // it is paused, publishes the state and renders, until shutdown.
   void run() {
-    double next_images = 0.0, next_preview = 0.0;
+    double next_images = 0.0, next_preview = 0.0, next_idle_state = 0.0;
+    auto last_turn = std::chrono::steady_clock::now();
     while (ros::ok()) {
       const auto wall_start = std::chrono::steady_clock::now();
+      bool stepped = false;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        applyTrajectories();
-        world_->step(kControlPeriod);
-        process_->update(*world_);
-        publishState();
-        if (world_->data()->time >= next_images) {
-          publishImages();
-          next_images = world_->data()->time + 1.0 / settings_.publish_rate;
+        stepped = !settings_.pause_when_idle || moving();
+        if (stepped) {
+          applyTrajectories();
+          world_->step(kControlPeriod);
+          process_->update(*world_);
+          publishState();
+        } else {
+          idle_seconds_ += std::chrono::duration<double>(wall_start - last_turn).count();
+          if (now().toSec() >= next_idle_state) {
+            publishState();
+            next_idle_state = now().toSec() + kIdleStatePeriod;
+          }
         }
-        if (world_->data()->time >= next_preview) {
-          publishPreviews();
-          next_preview = world_->data()->time + 1.0 / settings_.preview_rate;
+        const double time = now().toSec();
+        if (stepped && time >= next_images) {
+          publishImages(allCameras());
+          next_images = time + 1.0 / settings_.publish_rate;
         }
+        if (stepped && time >= next_preview) {
+          publishPreviews(allCameras());
+          next_preview = time + 1.0 / settings_.preview_rate;
+        }
+        publishImages(takeNewListeners(new_image_listeners_));
+        publishPreviews(takeNewListeners(new_preview_listeners_));
       }
-      if (settings_.real_time_factor > 0)
+      last_turn = wall_start;
+      if (!stepped)
+        std::this_thread::sleep_for(kIdlePoll);
+      else if (settings_.real_time_factor > 0)
         std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(kControlPeriod / settings_.real_time_factor));
     }
   }
@@ -237,7 +268,7 @@ class SimBridge {
     process_ = std::make_unique<sim::ProcessModel>(*world_, process_settings_);
     seed_ = seed;
     active_.clear();
-    depth_noise_.seed(seed);
+    grip_until_ = 0;
     publishCameraFrames();
     publishInstanceLabels();
     robot_markers_.publish(robotMarkers(sim::robotShapes(world_->model())));
@@ -245,7 +276,8 @@ class SimBridge {
              world_->model()->nbody, world_->model()->nu);
   }
 
-  ros::Time now() const { return ros::Time(world_->data()->time); }
+  // ROS time: the simulated time, and the wall time the world stood paused.
+  ros::Time now() const { return ros::Time(world_->data()->time + idle_seconds_); }
 
   // world -> <camera>_optical_frame for the fixed scene cameras (REP-103
   // optical axes: z forward, x right, y down; a MuJoCo camera looks along
@@ -285,9 +317,18 @@ class SimBridge {
   }
 
   void publishState() {
+    clock_.publish(clockMsg());
+    joints_.publish(jointStateMsg());
+    tf_.sendTransform(robotAndRegionFrames());
+  }
+
+  rosgraph_msgs::Clock clockMsg() const {
     rosgraph_msgs::Clock clock;
     clock.clock = now();
-    clock_.publish(clock);
+    return clock;
+  }
+
+  sensor_msgs::JointState jointStateMsg() const {
     sensor_msgs::JointState state;
     state.header.stamp = now();
     const mjModel* model = world_->model();
@@ -297,27 +338,61 @@ class SimBridge {
       state.position.push_back(world_->data()->qpos[model->jnt_qposadr[j]]);
       state.velocity.push_back(world_->data()->qvel[model->jnt_dofadr[j]]);
     }
-    joints_.publish(state);
+    return state;
+  }
+
+  // The robot's links, the head camera and the regions' floors.
+  std::vector<geometry_msgs::TransformStamped> robotAndRegionFrames() const {
+    const mjModel* model = world_->model();
     auto frames = regionFrames();
     for (const auto& link : sim::robotLinks(model, world_->data()))
       frames.push_back(transformMsg(link.frame, link.in_parent.position, link.in_parent.quaternion, now(), link.parent));
     frames.push_back(cameraFrame(sim::kHeadCamera));
-    tf_.sendTransform(frames);
+    return frames;
   }
 
-  // A camera's view, with the depth sensor's noise.
-  sim::CameraImages sensedView(const std::string& camera) {
-    auto view = world_->render(camera);
-    sim::addDepthNoise(view, settings_.depth_noise, depth_noise_);
+  // Whether anything moves the robot: a trajectory not yet held for its
+  // settling time, the fingers opening or closing. Called with mutex_ held.
+  bool moving() const {
+    const bool tracking = std::any_of(active_.begin(), active_.end(), [](const auto& entry) { return !entry.second.done; });
+    return tracking || world_->data()->time < grip_until_;
+  }
+
+  std::set<size_t> allCameras() const {
+    std::set<size_t> all;
+    for (size_t i = 0; i < cameras_.size(); ++i) all.insert(i);
+    return all;
+  }
+
+  // Called on a new subscriber of one of camera i's topics: it is rendered
+  // for them at the next turn of the loop, moving or not.
+  void newListener(size_t camera, std::set<size_t>& listeners) {
+    std::lock_guard<std::mutex> lock(listeners_mutex_);
+    listeners.insert(camera);
+  }
+
+  std::set<size_t> takeNewListeners(std::set<size_t>& listeners) {
+    std::lock_guard<std::mutex> lock(listeners_mutex_);
+    return std::exchange(listeners, {});
+  }
+
+  // A camera's view, with the depth sensor's noise: the same for the same
+  // seed, camera and sim time, however often it is rendered.
+  sim::CameraImages sensedView(size_t camera) {
+    auto view = world_->render(cameras_[camera]);
+    std::seed_seq seeds{seed_, static_cast<unsigned>(camera),
+                        static_cast<unsigned>(std::llround(world_->data()->time / world_->model()->opt.timestep))};
+    std::mt19937 noise(seeds);
+    sim::addDepthNoise(view, settings_.depth_noise, noise);
     return view;
   }
 
-  // Every camera someone listens to; the others are not rendered.
-  void publishImages() {
-    for (size_t i = 0; i < cameras_.size(); ++i) {
+  // Of `cameras`, every one someone listens to; the others are not rendered.
+  void publishImages(const std::set<size_t>& cameras) {
+    for (size_t i : cameras) {
       CameraOutputs& out = outputs_[i];
       if (!out.listened()) continue;
-      const auto view = sensedView(cameras_[i]);
+      const auto view = sensedView(i);
       const std::string frame = cameras_[i] + "_optical_frame";
       out.rgb.publish(rgbMsg(view, now(), frame));
       out.depth.publish(depthMsg(view, now(), frame));
@@ -327,8 +402,8 @@ class SimBridge {
     }
   }
 
-  void publishPreviews() {
-    for (size_t i = 0; i < cameras_.size(); ++i) {
+  void publishPreviews(const std::set<size_t>& cameras) {
+    for (size_t i : cameras) {
       if (outputs_[i].preview.getNumSubscribers() == 0) continue;
       outputs_[i].preview.publish(rgbMsg(world_->render(cameras_[i]), now(), cameras_[i] + "_optical_frame"));
     }
@@ -351,8 +426,9 @@ class SimBridge {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
       world_->openRegion(request.region);
-      for (const auto& camera : world_->domain().cameras) {
-        const auto view = sensedView(camera);
+      for (size_t i = 0; i < world_->domain().cameras.size(); ++i) {  // the scene's cameras come first in cameras_
+        const std::string& camera = cameras_[i];
+        const auto view = sensedView(i);
         const std::string frame = camera + "_optical_frame";
         response.rgb.push_back(rgbMsg(view, now(), frame));
         response.depth.push_back(depthMsg(view, now(), frame));
@@ -379,6 +455,7 @@ class SimBridge {
   bool worldState(GetWorldState::Request&, GetWorldState::Response& response) {
     std::lock_guard<std::mutex> lock(mutex_);
     response.qpos.assign(world_->data()->qpos, world_->data()->qpos + world_->model()->nq);
+    response.sim_time = world_->data()->time;
     response.variant = world_->variant().id;
     response.seed = seed_;
     response.success = true;
@@ -470,7 +547,7 @@ class SimBridge {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!goal->grasp) world_->detach();
       world_->setFingerOpening(goal->width);
-      until = world_->data()->time + 0.5;
+      until = grip_until_ = world_->data()->time + kGripSeconds;
     }
     while (ros::ok()) {
       {
@@ -513,7 +590,10 @@ class SimBridge {
   };
   std::vector<std::string> cameras_;  // the scene's, then the head camera
   std::vector<CameraOutputs> outputs_;  // one per camera
-  std::mt19937 depth_noise_;
+  double grip_until_ = 0;  // sim time at which the fingers have opened or closed
+  double idle_seconds_ = 0;  // wall time the world stood paused, on the clock
+  std::mutex listeners_mutex_;
+  std::set<size_t> new_image_listeners_, new_preview_listeners_;  // cameras with a new subscriber
   std::vector<ros::ServiceServer> services_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
@@ -542,6 +622,7 @@ int main(int argc, char** argv) {
   settings.image_width = private_nh.param("image_width", 0);
   settings.image_height = private_nh.param("image_height", 0);
   settings.depth_noise = private_nh.param("depth_noise", 0.001);
+  settings.pause_when_idle = private_nh.param("pause_when_idle", true);
   if (settings.publish_rate <= 0 || settings.preview_rate <= 0 || settings.real_time_factor < 0 || settings.depth_noise < 0) {
     ROS_FATAL("sim_bridge: ~publish_rate and ~preview_rate must be > 0, ~real_time_factor and ~depth_noise >= 0");
     return 1;

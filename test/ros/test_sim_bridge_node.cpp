@@ -81,7 +81,21 @@ TEST(SimBridge, PublishesSimTimeJointsAndThreeCameraStreams) {
     EXPECT_EQ(info->K[2], 319.5);  // ROS convention: pixel centres at integers
     EXPECT_EQ(info->header.frame_id, view + "_optical_frame");
   }
-  EXPECT_GT(waitFor<rosgraph_msgs::Clock>("/clock")->clock, first->clock);
+}
+
+// Nothing moves the robot: the physics stands still while the clock goes
+// on, and a camera looked through now is rendered at once, depth noise and
+// all the same as for any listener before.
+TEST(SimBridge, AWorldNothingMovesIsPausedAndRenderedTheSameForEachNewListener) {
+  const auto before = waitFor<rosgraph_msgs::Clock>("/clock");
+  ASSERT_TRUE(before);
+  const auto depth = waitFor<sensor_msgs::Image>("/camera/left/depth/image_raw");
+  ros::WallDuration(0.5).sleep();
+  const auto again = waitFor<sensor_msgs::Image>("/camera/left/depth/image_raw");
+  ASSERT_TRUE(depth && again);
+  EXPECT_GE(depth->header.stamp, before->clock);
+  EXPECT_GT((again->header.stamp - depth->header.stamp).toSec(), 0.4) << "the clock stood still";
+  EXPECT_TRUE(depth->data == again->data) << "the physics stepped, or the depth noise was drawn anew";
 }
 
 TEST(SimBridge, CameraFramesAreOnTf) {
@@ -138,7 +152,7 @@ TEST(SimBridge, TheArmFollowsATrajectory) {
   goal.trajectory.points = {point};
   ASSERT_TRUE(arm.sendGoalAndWait(goal, ros::Duration(60.0)).state_ == actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_TRUE(arm.getResult()->success);
-  ros::Duration(0.5).sleep();  // sim time: the joint settles on its target
+  // Held for the settling time before it succeeds, then paused there.
   EXPECT_NEAR(jointPosition(*waitFor<sensor_msgs::JointState>("/joint_states"), "arm_4"), 0.8, 0.05);
 }
 

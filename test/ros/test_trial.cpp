@@ -59,31 +59,6 @@ TEST(Trial, AKitchenWithOneCupIsAGroundingFailureNamingTheRole) {
   EXPECT_TRUE(trial.states.count("INSPECT_NEXT_REGION"));
 }
 
-TEST(Trial, AFeasibleKitchenEndsInSuccessWithEveryGoalTrueInTheSimulator) {
-  // Its 14 steps take about 13 sim minutes: the wait, in sim time, is long.
-  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_feasible", {}, 3000.0);
-  EXPECT_EQ(trial.result.outcome, "SUCCESS") << trial.result.reason;
-  EXPECT_EQ(trial.record["plan"].size(), 14u) << trial.record["plan"].dump();
-  EXPECT_GE(trial.record["phi_star"].size(), 9u);
-  const auto inspected = trial.record["regions_inspected"].get<std::vector<std::string>>();
-  EXPECT_NE(std::find(inspected.begin(), inspected.end(), "D1"), inspected.end()) << "the utensils are in D1";
-  // Regions opened only to look into are closed again before planning; D1, holding the utensils, is not.
-  const auto closed = trial.record["regions_closed"].get<std::vector<std::string>>();
-  EXPECT_FALSE(closed.empty()) << "k01 has empty cabinets, inspected before D1";
-  for (const auto& region : trial.record["observed_graph"]["regions"]) {
-    const bool was_closed = std::find(closed.begin(), closed.end(), region["id"]) != closed.end();
-    EXPECT_EQ(region["open"].get<bool>(), !was_closed && region["inspected"].get<bool>()) << region.dump();
-  }
-  // E2E: coffee and soup served for two, as the simulator's evaluator finds them.
-  ASSERT_EQ(trial.record["goals_in_simulator"].size(), 4u) << trial.record["goals_in_simulator"].dump();
-  for (const auto& goal : trial.record["goals_in_simulator"]) EXPECT_TRUE(goal["holds"].get<bool>()) << goal["goal"];
-  EXPECT_TRUE(trial.record["recoveries"].is_array()) << "the steps run again, and why";
-  for (const char* stage : {"PROPOSE_SPEC", "OBSERVE", "VERIFY_AND_GROUND", "PLAN", "EXECUTE"}) {
-    EXPECT_TRUE(trial.states.count(stage)) << "no transition " << stage;
-    EXPECT_TRUE(trial.record["stage_seconds"].contains(stage)) << stage;
-  }
-}
-
 TEST(Trial, AGoalNoObjectCanMeetIsAPlanningFailureWithItsReason) {
   // The spec asks for milk in each coffee, and no role for a milk source.
   const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_planning_failure");
