@@ -72,6 +72,20 @@ TEST(Trial, AGoalNoObjectCanMeetIsAPlanningFailureWithItsReason) {
   EXPECT_FALSE(trial.states.count("EXECUTE"));
 }
 
+TEST(Trial, ASeatsBackrestIsNoRimAndBothSeatsGround) {
+  // Lockstep makes this trial the one that once failed: seat_1 measured a vessel 1.57 m wide, in no region.
+  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_seats");
+  EXPECT_EQ(trial.result.outcome, "PLANNED") << trial.result.reason;
+  int seats = 0;
+  for (const auto& object : trial.record["observed_graph"]["objects"]) {
+    if (object["label"] != "seat") continue;
+    ++seats;
+    EXPECT_FALSE(object.contains("cavity")) << object.dump();
+    EXPECT_FALSE(object["region"].get<std::string>().empty()) << object.dump();
+  }
+  EXPECT_GE(seats, 2);
+}
+
 // The pid a node reports over its XML-RPC API, or -1.
 TEST(Trial, APerceptionNodeKilledMidTrialEndsItAsErrorWithinItsTimeout) {
   // Killed (SIGKILL, as a crash) once the first grounding asked for more regions.

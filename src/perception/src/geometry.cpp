@@ -26,6 +26,12 @@ constexpr double kSpanningShare = 0.8;  // of the box's length and width, for a 
 constexpr size_t kMinCavityPoints = 5;
 constexpr double kMinRimRatio = 0.5;  // of a rim's inner radius to its outer one; a vessel's wall is thin
 constexpr double kThinArcRatio = 0.85;  // ... of a lip seen alone, at a shallow angle, over its wall
+// A rim goes round its opening: seen from one side, at least its far half
+// shows. The top of a chair's backrest, a straight bar, spans a narrow arc
+// of the circle fitted to it.
+constexpr int kRimSectors = 16;
+constexpr double kMinRimCoverage = 0.4;     // of the sectors around the circle's centre that hold rim points
+constexpr double kSectorShare = 0.01;       // a sector holds rim points when this share of them lies in it
 constexpr double kLowestQuantile = 0.05;  // of the points inside a rim: the floor, robust to stray points
 constexpr double kBoundsAtStddevs = 2.0;  // a quantity known only within bounds spans them at this many stddevs
 
@@ -50,6 +56,18 @@ double quantile(std::vector<double> values, double q) {
 }
 
 // Algebraic (Kasa) least-squares circle; it is exact on partial arcs too.
+// The share of the sectors around the circle's centre that hold rim points.
+double angularCoverage(const std::vector<cv::Point2f>& rim, const Circle& circle) {
+  std::vector<size_t> counts(kRimSectors, 0);
+  for (const auto& p : rim) {
+    const double angle = std::atan2(p.y - circle.y, p.x - circle.x) + kPi;  // [0, 2 pi]
+    ++counts[std::min(kRimSectors - 1, static_cast<int>(angle / (2 * kPi) * kRimSectors))];
+  }
+  const auto held = std::count_if(counts.begin(), counts.end(),
+                                  [&](size_t count) { return count > 0 && count >= kSectorShare * rim.size(); });
+  return static_cast<double>(held) / kRimSectors;
+}
+
 std::optional<Circle> fitCircle(const std::vector<cv::Point2f>& points) {
   if (points.size() < 5) return std::nullopt;
   Eigen::MatrixXd a(points.size(), 3);
@@ -157,7 +175,7 @@ void measureCavity(const Cloud& cloud, const std::vector<Eigen::Vector3d>& viewp
   for (const auto& p : cloud)
     if (p.z > top - s.rim_band) rim.emplace_back(p.x, p.y);
   const auto circle = fitCircle(rim);
-  if (!circle || circle->radius > 0.75 * g.extents.length->value) return;
+  if (!circle || circle->radius > 0.75 * g.extents.length->value || angularCoverage(rim, *circle) < kMinRimCoverage) return;
   auto radius_of = [&](const pcl::PointXYZ& p) { return std::hypot(p.x - circle->x, p.y - circle->y); };
   std::vector<double> radial;
   for (const auto& p : rim) radial.push_back(std::hypot(p.x - circle->x, p.y - circle->y));
