@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -153,6 +154,24 @@ TEST(ObservedGraph, BadGraphsNameTheField) {
             std::string::npos);
   EXPECT_NE(graphErrors(R"([1, 2])").find("g.json: expected an object, got array"), std::string::npos);
   EXPECT_NE(graphErrors(R"({"regions": []})").find("g.json: objects: required field is missing"), std::string::npos);
+}
+
+TEST(ObservedGraph, AGraphOrAFilePastItsCapIsRefusedNamingTheCap) {
+  Json many = Json::array();
+  for (int i = 0; i < 1001; ++i) many.push_back({{"id", "o" + std::to_string(i)}, {"label", "cup"}});
+  EXPECT_NE(graphErrors(Json{{"objects", many}}.dump()).find("g.json: objects: 1001 objects, more than the 1000 a graph may hold"),
+            std::string::npos);
+  const std::string path = ::testing::TempDir() + "/huge_graph.json";
+  std::ofstream(path) << std::string((16 << 20) + 1, ' ');
+  try {
+    loadObservedGraph(path);
+    ADD_FAILURE() << "a 16 MiB file was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find(path + ": 16777217 bytes, more than the 16777216 an input file may hold"),
+              std::string::npos)
+        << error.what();
+  }
+  std::remove(path.c_str());
 }
 
 TEST(TaskSpecSchema, SchemaAgreesWithTheParser) {

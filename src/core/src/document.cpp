@@ -26,6 +26,8 @@ const Json& emptyArray() {
 // stand for billions of nodes.
 constexpr int kMaxNesting = 64;
 constexpr size_t kMaxNodes = 100000;
+// Specs, graphs, variants and PDDL are kilobytes: a file past this is not one.
+constexpr std::streamoff kMaxFileBytes = 16 << 20;
 
 std::string location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
@@ -105,8 +107,12 @@ bool endsWith(const std::string& text, const std::string& suffix) {
 }  // namespace
 
 std::string readTextFile(const std::string& path) {
-  std::ifstream stream(path);
+  std::ifstream stream(path, std::ios::binary | std::ios::ate);
   if (!stream) throw InputError({path + ": cannot open file"});
+  if (const std::streamoff bytes = stream.tellg(); bytes > kMaxFileBytes)
+    throw InputError({path + ": " + std::to_string(bytes) + " bytes, more than the " + std::to_string(kMaxFileBytes) +
+                      " an input file may hold"});
+  stream.seekg(0);
   std::stringstream buffer;
   buffer << stream.rdbuf();
   return buffer.str();

@@ -99,6 +99,10 @@ void ObservedGraph::clear() { *this = ObservedGraph(); }
 
 namespace {
 
+// Objects one graph may hold: a room's scene holds tens, and grounding's
+// candidate lists grow with them.
+constexpr size_t kMaxObjects = 1000;
+
 Json quantityToJson(const MaybeQuantity& quantity) {
   if (!quantity) return nullptr;
   return Json{{"value", quantity->value}, {"stddev", quantity->stddev}};
@@ -270,6 +274,11 @@ ObservedGraph graphFromJson(const Json& document, const std::string& source) {
   std::vector<ObjectEvidence> objects;
   std::set<std::string> ids;
   const Json& object_list = root.array("objects", true);
+  if (object_list.size() > kMaxObjects) {
+    diagnostics.add("objects", std::to_string(object_list.size()) + " objects, more than the " + std::to_string(kMaxObjects) +
+                                   " a graph may hold");
+    diagnostics.throwIfAny();
+  }
   for (size_t i = 0; i < object_list.size(); ++i) {
     FieldReader reader(object_list[i], indexPath("objects", i), diagnostics);
     if (!reader.isObject()) continue;
