@@ -5,6 +5,7 @@
   <arg name="seed" default="0" doc="pose jitter"/>
   <arg name="publish_rate" default="5.0" doc="camera images per second of sim time"/>
   <arg name="preview_rate" default="1.0" doc="RGB previews (/camera/VIEW/rgb/preview, for rviz and the bag) per second of sim time"/>
+  <arg name="preview_scale" default="0.5" doc="a preview's size, times the camera's (1: full size)"/>
   <arg name="image_width" default="0" doc="0: the domain's image size (640x480)"/>
   <arg name="image_height" default="0"/>
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
@@ -20,6 +21,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_rate" value="$(arg publish_rate)"/>
     <param name="preview_rate" value="$(arg preview_rate)"/>
+    <param name="preview_scale" value="$(arg preview_scale)"/>
     <param name="image_width" value="$(arg image_width)"/>
     <param name="image_height" value="$(arg image_height)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -21,6 +21,7 @@
   <arg name="record" default="true" doc="record a rosbag of the trial"/>
   <arg name="record_images" default="true" doc="also record the cameras' RGB previews, image_rate per second of sim time"/>
   <arg name="image_rate" default="1.0" doc="recorded RGB images (and rviz's) per second of sim time, per camera"/>
+  <arg name="image_scale" default="0.5" doc="their size, times the camera's (image_rate:=5 image_scale:=1: every frame perception could see, at full size)"/>
   <arg if="$(arg record_images)" name="recorded_images" value="/camera/front/rgb/preview /camera/left/rgb/preview /camera/right/rgb/preview"/>
   <arg unless="$(arg record_images)" name="recorded_images" value=""/>
   <arg name="rviz" default="false" doc="watch the trial in rviz (config/rviz/grab_tamp.rviz)"/>
@@ -36,6 +37,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="pause_when_idle" value="$(arg pause_when_idle)"/>
     <arg name="preview_rate" value="$(arg image_rate)"/>
+    <arg name="preview_scale" value="$(arg image_scale)"/>
   </include>
   <include file="$(find grab_tamp)/launch/perception.launch">
     <arg name="domain" value="$(arg domain)"/>

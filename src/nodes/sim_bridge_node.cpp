@@ -4,8 +4,8 @@
 // per scene camera and the robot's head_camera,
 // /camera/<view>/{rgb,depth,segmentation}/image_raw and camera_info, with
 // latched /camera/instance_labels for the segmentation (the sim detector's
-// input); /camera/<view>/rgb/preview, RGB without depth noise at
-// ~preview_rate, for rviz and the recorder. A camera is rendered only while
+// input); /camera/<view>/rgb/preview, RGB alone at ~preview_rate and
+// ~preview_scale times the camera's size, for rviz and the recorder. A camera is rendered only while
 // one of its topics has a subscriber, and at once for a new subscriber.
 // With ~pause_when_idle (the default) the physics steps only while something
 // moves the robot (a trajectory, the gripper), so what a trial does to the
@@ -16,7 +16,7 @@
 // world) and ~goal_status (evaluation only); actions ~arm, ~base and ~head
 // (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
 // ~variant, ~seed, ~image_width/~image_height (0: the domain's),
-// ~publish_rate and ~preview_rate (images, Hz of sim time), ~real_time_factor (0: as fast as
+// ~publish_rate and ~preview_rate (images, Hz of sim time), ~preview_scale, ~real_time_factor (0: as fast as
 // possible), ~pause_when_idle, ~process_config, ~depth_noise (stddev in
 // metres, seeded by the seed, the camera and the sim time).
 #include <actionlib/server/simple_action_server.h>
@@ -64,7 +64,7 @@ constexpr double kIdleStatePeriod = 0.05;  // seconds between the states a pause
 struct Settings {
   std::string scenes_dir, domain, variant, process_config;
   int seed = 0, image_width = 0, image_height = 0;  // 0: the domain's image size
-  double publish_rate = 5.0, preview_rate = 1.0, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
+  double publish_rate = 5.0, preview_rate = 1.0, preview_scale = 0.5, real_time_factor = 1.0, seat_reach = 1.0, depth_noise = 0.001;
   bool pause_when_idle = true;
 };
 
@@ -405,7 +405,7 @@ class SimBridge {
   void publishPreviews(const std::set<size_t>& cameras) {
     for (size_t i : cameras) {
       if (outputs_[i].preview.getNumSubscribers() == 0) continue;
-      outputs_[i].preview.publish(rgbMsg(world_->render(cameras_[i]), now(), cameras_[i] + "_optical_frame"));
+      outputs_[i].preview.publish(rgbMsg(world_->preview(cameras_[i], settings_.preview_scale), now(), cameras_[i] + "_optical_frame"));
     }
   }
 
@@ -617,14 +617,16 @@ int main(int argc, char** argv) {
   settings.seed = private_nh.param("seed", 0);
   settings.publish_rate = private_nh.param("publish_rate", 5.0);
   settings.preview_rate = private_nh.param("preview_rate", 1.0);
+  settings.preview_scale = private_nh.param("preview_scale", 0.5);
   settings.real_time_factor = private_nh.param("real_time_factor", 1.0);
   settings.seat_reach = private_nh.param("seat_reach", 1.0);
   settings.image_width = private_nh.param("image_width", 0);
   settings.image_height = private_nh.param("image_height", 0);
   settings.depth_noise = private_nh.param("depth_noise", 0.001);
   settings.pause_when_idle = private_nh.param("pause_when_idle", true);
-  if (settings.publish_rate <= 0 || settings.preview_rate <= 0 || settings.real_time_factor < 0 || settings.depth_noise < 0) {
-    ROS_FATAL("sim_bridge: ~publish_rate and ~preview_rate must be > 0, ~real_time_factor and ~depth_noise >= 0");
+  if (settings.publish_rate <= 0 || settings.preview_rate <= 0 || !(settings.preview_scale > 0 && settings.preview_scale <= 1) ||
+      settings.real_time_factor < 0 || settings.depth_noise < 0) {
+    ROS_FATAL("sim_bridge: ~publish_rate and ~preview_rate must be > 0, ~preview_scale in (0, 1], ~real_time_factor and ~depth_noise >= 0");
     return 1;
   }
   try {

@@ -194,6 +194,21 @@ TEST_F(Rendering, IntrinsicsFollowTheFieldOfView) {
   EXPECT_NEAR(left, intrinsics.cx - intrinsics.fx * 0.4 / 1.9, 1.5);
 }
 
+// A preview is the colour image alone, as render() draws it, at its own size.
+TEST_F(Rendering, AColourOnlyRenderIsTheRendersColourAtTheSizeAsked) {
+  const CameraImages full = renderer.render(data.get(), "eye");
+  const CameraImages colour = renderer.renderColour(data.get(), "eye", 640, 480);
+  EXPECT_TRUE(colour.rgb == full.rgb);
+  EXPECT_TRUE(colour.depth.empty() && colour.geom.empty());
+  const CameraImages half = renderer.renderColour(data.get(), "eye", 320, 240);
+  EXPECT_EQ(half.rgb.size(), 3u * 320 * 240);
+  EXPECT_DOUBLE_EQ(half.intrinsics.fy, full.intrinsics.fy / 2);
+  const size_t centre = 120 * 320 + 160;
+  EXPECT_GT(half.rgb[3 * centre], 2 * half.rgb[3 * centre + 2]);  // the red box, as in the full image
+  EXPECT_THROW(renderer.renderColour(data.get(), "eye", 641, 480), SimError);
+  EXPECT_THROW(renderer.renderColour(data.get(), "eye", 0, 480), SimError);
+}
+
 TEST_F(Rendering, AnObjectInsideAClosedShellIsInvisibleUntilTheShellMoves) {
   EXPECT_FALSE(sees(renderer.render(data.get(), "eye"), "hidden"));
   data->qpos[model->jnt_qposadr[requireId(model.get(), mjOBJ_JOINT, "drawer_slide")]] = 1.0;

@@ -1,5 +1,6 @@
 #include "grab_tamp/sim/offscreen_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gl_context.h"
@@ -66,11 +67,30 @@ CameraImages OffscreenRenderer::render(mjData* data, const std::string& camera_n
   return render(data, camera_name, width_, height_);
 }
 
+int OffscreenRenderer::fittingCamera(const std::string& camera, int width, int height) const {
+  if (width > width_ || height > height_ || width < 1 || height < 1)
+    throw SimError("a " + std::to_string(width) + "x" + std::to_string(height) + " image of " + camera +
+                   " does not fit the renderer's " + std::to_string(width_) + "x" + std::to_string(height_));
+  return requireId(model_, mjOBJ_CAMERA, camera);
+}
+
+CameraImages OffscreenRenderer::renderColour(mjData* data, const std::string& camera_name, int width, int height) {
+  const int camera = fittingCamera(camera_name, width, height);
+  const mjrRect viewport{0, 0, width, height};
+  CameraImages images;
+  images.intrinsics = intrinsicsFor(model_, camera, width, height);
+  const size_t row_bytes = 3 * static_cast<size_t>(width);
+  std::vector<uint8_t> bottom_up(row_bytes * height);
+  draw(data, camera, false, viewport);
+  mjr_readPixels(bottom_up.data(), nullptr, viewport, &context_);
+  images.rgb.resize(bottom_up.size());
+  for (int row = 0; row < height; ++row)
+    std::copy_n(bottom_up.begin() + (height - 1 - row) * row_bytes, row_bytes, images.rgb.begin() + row * row_bytes);
+  return images;
+}
+
 CameraImages OffscreenRenderer::render(mjData* data, const std::string& camera_name, int width, int height) {
-  if (width > width_ || height > height_)
-    throw SimError("a " + std::to_string(width) + "x" + std::to_string(height) + " image of " + camera_name +
-                   " is larger than the renderer's " + std::to_string(width_) + "x" + std::to_string(height_));
-  const int camera = requireId(model_, mjOBJ_CAMERA, camera_name);
+  const int camera = fittingCamera(camera_name, width, height);
   const mjrRect viewport{0, 0, width, height};
   CameraImages images;
   images.intrinsics = intrinsicsFor(model_, camera, width, height);

@@ -229,11 +229,26 @@ std::vector<CameraImages> SimWorld::renderViews() {
   return views;
 }
 
-CameraImages SimWorld::render(const std::string& camera) {
+OffscreenRenderer& SimWorld::renderer() {
   if (!renderer_)
     renderer_ = std::make_unique<OffscreenRenderer>(model(), kHeadCameraScale * domain_.width, kHeadCameraScale * domain_.height);
-  if (camera == kHeadCamera) return renderer_->render(data(), camera);
-  return renderer_->render(data(), camera, domain_.width, domain_.height);
+  return *renderer_;
+}
+
+std::pair<int, int> SimWorld::imageSize(const std::string& camera) const {
+  const int scale = camera == kHeadCamera ? kHeadCameraScale : 1;
+  return {scale * domain_.width, scale * domain_.height};
+}
+
+CameraImages SimWorld::render(const std::string& camera) {
+  const auto [width, height] = imageSize(camera);
+  return renderer().render(data(), camera, width, height);
+}
+
+CameraImages SimWorld::preview(const std::string& camera, double scale) {
+  const auto [width, height] = imageSize(camera);
+  return renderer().renderColour(data(), camera, static_cast<int>(std::lround(scale * width)),
+                                 static_cast<int>(std::lround(scale * height)));
 }
 
 Pose SimWorld::opticalFrame(const std::string& camera) const {

@@ -38,8 +38,12 @@ class OffscreenRenderer {
   // At the renderer's size, or smaller (throws SimError when larger).
   CameraImages render(mjData* data, const std::string& camera);
   CameraImages render(mjData* data, const std::string& camera, int width, int height);
+  // The colour image alone (depth and geom left empty), one draw: a preview.
+  CameraImages renderColour(mjData* data, const std::string& camera, int width, int height);
 
  private:
+  // The camera's id, if an image of that size fits the renderer.
+  int fittingCamera(const std::string& camera, int width, int height) const;
   void draw(mjData* data, int camera, bool segmentation, const mjrRect& viewport);
 
   const mjModel* model_;

@@ -5,6 +5,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "grab_tamp/sim/offscreen_renderer.h"
@@ -54,6 +55,8 @@ class SimWorld {
   // One camera of the model: a scene camera at the domain's image size, the
   // robot's head camera at kHeadCameraScale times it.
   CameraImages render(const std::string& camera);
+  // Its colour image alone, `scale` (0, 1] times the size render() gives.
+  CameraImages preview(const std::string& camera, double scale);
   // A camera's REP-103 optical frame in the world (z forward, x right, y down).
   Pose opticalFrame(const std::string& camera) const;
   // Per pixel of a render, the index of its instance in instanceLabels(), or -1:
@@ -84,6 +87,8 @@ class SimWorld {
   // Puts the robot's joints named in the file at their positions, and holds them there.
   void goHome(const std::string& path);
   void approachFingerOpening(double seconds);
+  OffscreenRenderer& renderer();  // made on the first render: a world that is never looked at needs no GL
+  std::pair<int, int> imageSize(const std::string& camera) const;  // render()'s width and height
 
   SceneDomain domain_;
   Variant variant_;
