@@ -156,6 +156,7 @@ class TrialRecord(unittest.TestCase):
             cls.counts = {topic: t.message_count for topic, t in info.topics.items()}
             cls.types = {topic: t.msg_type for topic, t in info.topics.items()}
             cls.states = [m.state for _, m, _ in bag.read_messages(topics=["/coordinator/state"])]
+            cls.clock = [m.clock.to_sec() for _, m, _ in bag.read_messages(topics=["/clock"])]
 
     def test_the_bag_holds_every_transition_and_the_outcome(self):
         self.assertEqual(self.result.outcome, "GROUNDING_FAILURE", self.result.reason)
@@ -176,19 +177,23 @@ class TrialRecord(unittest.TestCase):
         self.assertEqual(self.types["/sim_bridge/robot_markers"], "visualization_msgs/MarkerArray")
 
     def test_the_bag_holds_the_robot_tf_and_the_cameras(self):
-        # The sim bridge publishes clock, joint states and tf together, every
-        # 20 ms of sim time it steps (opening a region steps it unpublished).
-        published_seconds = 0.02 * self.counts.get("/clock", 0)
-        self.assertGreater(published_seconds, 1.0)
+        # The sim bridge publishes clock, joint states and tf together: every
+        # 20 ms of sim time while it steps (opening a region steps it
+        # unpublished), and every 50 ms of wall time while it is paused.
+        steps = sum(1 for a, b in zip(self.clock, self.clock[1:]) if abs(b - a - 0.02) < 1e-6)
+        stepped_seconds = 0.02 * steps
+        self.assertGreater(stepped_seconds, 1.0, "the closer looks move the robot")
+        self.assertLess(steps, len(self.clock), "the world paused while nothing moved")
         for topic in ("/tf", "/joint_states"):
             self.assertGreaterEqual(self.counts.get(topic, 0), 0.75 * self.counts["/clock"], topic)
         self.assertGreaterEqual(self.counts.get("/tf_static", 0), 1)
         self.assertEqual(self.counts.get("/sim_bridge/robot_markers"), 1)
         for view in ("front", "left", "right"):
             images = self.counts.get("/camera/%s/rgb/preview" % view, 0)
-            # The sim bridge's previews, at IMAGE_RATE per second of sim time.
-            self.assertGreaterEqual(images, 0.5 * IMAGE_RATE * published_seconds, view)
-            self.assertLessEqual(images, 1.5 * IMAGE_RATE * published_seconds + 2, view)
+            # The sim bridge's previews, at IMAGE_RATE per second of sim time
+            # it steps, and one for the recorder when it subscribed.
+            self.assertGreaterEqual(images, 0.5 * IMAGE_RATE * stepped_seconds, view)
+            self.assertLessEqual(images, 1.5 * IMAGE_RATE * stepped_seconds + 2, view)
         for topic in ("/camera/front/rgb/image_raw", "/camera/front/depth/image_raw", "/camera/front/camera_info"):
             self.assertNotIn(topic, self.counts)
 
