@@ -128,8 +128,7 @@ class Navigate : public Primitive {
     over.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // hand pointing down
     over.translation() = args.region->floor + Eigen::Vector3d(0, 0, context.settings.hover + 0.1);
     const auto stand = m.standingPose({over}, 0.0);
-    if (!stand)
-      return failed(Failure::IkFailure, "no standing pose reaches " + args.region->id + " (" + m.lastStandSearch().describe() + ")");
+    if (!stand) return m.noStandReaches(args.region->id);
     return m.driveBase(*stand);
   }
 };

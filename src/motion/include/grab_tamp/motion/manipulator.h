@@ -91,6 +91,8 @@ class Manipulator {
                                        const PoseChecks& checks = {});
   // What the last standingPose met among the stands it drew.
   const StandTally& lastStandSearch() const { return stand_tally_; }
+  // The failure of a search for a stand that reaches `what`, with what the last search met.
+  Outcome noStandReaches(const std::string& what) const;
   Outcome driveBase(const BasePose& goal);
   // Whether the robot, its arm in the driving posture, stands free of the world at `base`.
   bool standsFree(const BasePose& base);
@@ -190,8 +192,6 @@ class Manipulator {
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks, StandTally* tally = nullptr);
   std::optional<BasePose> rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
   void remember(const BasePose& stand);
-  // The failure of a search for a stand that reaches `what`, with what the last search met.
-  Outcome noStandReaches(const std::string& what) const;
   Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
                         size_t ik_only_from = std::numeric_limits<size_t>::max());
   Outcome followArmPath(const std::vector<Eigen::VectorXd>& waypoints, double speed_fraction);
