@@ -28,7 +28,7 @@ predicates:
   FITS_ON:            # binary: footprint + margin within the top, area within its free area
     edge_margin: 0.02
   NEAR_SEAT:          # binary: planar centre distance of support and seat
-    max_distance: 1.0
+    max_distance: 1.1
   FITS_TOOL_HEAD:     # binary: same tip type, sizes within tolerance
     size_tolerance: 0.0005
   FITS_IN:            # binary: hole - max_clearance <= shank <= hole (nominal sizes, as recognised)

@@ -1,6 +1,9 @@
 # The motion primitives that execute each PDDL action (src/motion/primitives.h),
 # and which of the action's arguments (0-based positions) are the primitive's
-# object, target and region. SI units.
+# object, target and region (a region of the map, or a perceived support);
+# a place may choose its spot within reach of the perceived objects of some
+# categories (toward, within metres).
+# SI units.
 motion:
   pour_tilt: 1.5          # radians from upright while pouring
   pour_ready_tilt: 1.2    # over the target before and after, short of pouring
@@ -23,7 +26,7 @@ domains:
   living_room:
     navigate: {primitive: navigate, region: 1}               # (navigate ?from ?to)
     pick: {primitive: pick, object: 0}
-    place-on-support: {primitive: place, object: 0, target: 1}
+    place-on-support: {primitive: place, object: 0, target: 1, toward: [seat], within: 0.95}  # where each person reaches
   workshop:
     navigate: {primitive: navigate, region: 1}
     open-region: {primitive: open_region, region: 0}

@@ -161,10 +161,10 @@ target_include_directories(test_scene_recognition PRIVATE ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(test_scene_recognition PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                            GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
-# Manipulation, the action primitives and the closer look in the simulated scenes, on perceived objects.
-foreach(name manipulation primitives look)
+# Manipulation, the action primitives, the closer look and whole plans in the simulated scenes, on perceived objects.
+foreach(name manipulation primitives look plans)
   catkin_add_gtest(test_${name} motion/test_${name}.cpp)
-  target_link_libraries(test_${name} grab_tamp_motion grab_tamp_perception grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(test_${name} grab_tamp_motion grab_tamp_perception grab_tamp_planning grab_tamp_sim ${GTEST_MAIN_LIBRARIES})
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${name} PRIVATE GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}"
                              GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

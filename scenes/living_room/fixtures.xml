@@ -22,5 +22,5 @@
   <site name="region_seat_area_right" pos="1.3 -0.6 0" size="0.01"/>
   <site name="region_left_table_area" pos="1.3 1.3 0" size="0.01"/>
   <site name="region_right_table_area" pos="1.3 -1.3 0" size="0.01"/>
-  <site name="region_coffee_table_area" pos="2.0 0 0" size="0.01"/>
+  <site name="region_coffee_table_area" pos="2.05 0 0" size="0.01"/>
 </mujocoinclude>

@@ -26,9 +26,9 @@ target_compile_definitions(bench_motion PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: benchmarks are not built (scripts/setup-debian.sh installs it)")
 endif()
-# A whole Kitchen plan in simulation: every step's motions, the real-time factor.
-add_executable(bench_kitchen_plan bench_kitchen_plan.cpp)
-target_link_libraries(bench_kitchen_plan PRIVATE grab_tamp_motion grab_tamp_perception grab_tamp_planning grab_tamp_sim)
-target_include_directories(bench_kitchen_plan PRIVATE ${PROJECT_SOURCE_DIR}/test)
-target_compile_definitions(bench_kitchen_plan PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+# A whole plan of any variant in simulation: every step's motions, the real-time factor.
+add_executable(bench_plan bench_plan.cpp)
+target_link_libraries(bench_plan PRIVATE grab_tamp_motion grab_tamp_perception grab_tamp_planning grab_tamp_sim)
+target_include_directories(bench_plan PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_compile_definitions(bench_plan PRIVATE GRAB_TAMP_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                            GRAB_TAMP_CONFIG_DIR="${GRAB_TAMP_CONFIG_DIR}")

@@ -13,8 +13,10 @@ done
 "$repo/.ws/devel/lib/grab_tamp/bench_perception" 2>/dev/null
 # Arm planning over 100 random reachable targets in the Kitchen.
 "$repo/.ws/devel/lib/grab_tamp/bench_motion"
-# A whole Kitchen plan executed in MuJoCo, over three motion seeds: each step,
-# the real-time factor, the goals that hold.
-for seed in 1 2 3; do
-  "$repo/.ws/devel/lib/grab_tamp/bench_kitchen_plan" --seed "$seed" 2>/dev/null || true
+# Whole plans executed in MuJoCo, one variant of each domain over two seeds:
+# each step, the retries, the real-time factor, the goals that hold.
+for variant in k01_counter_and_d1 l01_sideboard w01_driver_in_cabinet; do
+  for seed in 1 2; do
+    "$repo/.ws/devel/lib/grab_tamp/bench_plan" --variant "$variant" --seed "$seed" 2>/dev/null || true
+  done
 done

@@ -106,11 +106,14 @@ TEST_F(KitchenPrimitives, AServedBowlWithItsSpoonMeetsTheGoalAtItsPlace) {
   // Goal 3: a bowl with a utensil that fits at place_1; it holds no soup yet.
   EXPECT_NE(goals[2].detail.find("no object"), std::string::npos);
   EXPECT_FALSE(goals[2].satisfied);
-  // The bowl rests at place_1 with the spoon in it, as the evaluator sees it.
+  // The bowl rests on place_1's area with the spoon in it, as the evaluator
+  // sees it: on the robot's side, leaving room for the cup.
   const int body = mj_name2id(world.model(), mjOBJ_BODY, "bowl_small");
   const double* site = world.data()->site_xpos + 3 * mj_name2id(world.model(), mjOBJ_SITE, "region_place_1");
-  EXPECT_NEAR(world.data()->xpos[3 * body], site[0], 0.05);
-  EXPECT_NEAR(world.data()->xpos[3 * body + 1], site[1], 0.05);
+  const auto& area = world.domain().findRegion("place_1")->area;
+  EXPECT_LE(std::abs(world.data()->xpos[3 * body] - site[0]), area[0]);
+  EXPECT_LE(std::abs(world.data()->xpos[3 * body + 1] - site[1]), area[1]);
+  EXPECT_GT(std::abs(world.data()->xpos[3 * body + 1] - site[1]), 0.05);
 }
 
 // A place no stand reaches (the region's floor believed 3 m up): the serve's
@@ -139,7 +142,9 @@ TEST(Primitives, BadBindingsAreNamedByPath) {
   const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_ready_tilt": 1.6, "pour_clearance": 0.03, "stir_strokes": 2,
       "stir_above_floor": 0.004, "hover": 0.05, "insert_depth": 0.03, "fasten_turn": 1.5, "step_attempts": 0},
       "domains": {"kitchen": {"pour": {"primitive": "pour", "object": 0},
-                              "serve": {"primitive": "teleport", "object": 0}}}})");
+                              "serve": {"primitive": "teleport", "object": 0}},
+                  "living_room": {"navigate": {"primitive": "navigate", "region": 1, "toward": ["seat"]},
+                                  "place-on-support": {"primitive": "place", "object": 0, "target": 1, "toward": ["seat"]}}}})");
   try {
     PrimitiveSettings::fromDocument(bad, "primitives.yaml");
     FAIL() << "bad bindings were accepted";
@@ -149,6 +154,9 @@ TEST(Primitives, BadBindingsAreNamedByPath) {
     EXPECT_NE(message.find("domains.kitchen.serve.primitive: unknown primitive 'teleport'"), std::string::npos) << message;
     EXPECT_NE(message.find("motion.pour_ready_tilt"), std::string::npos) << "beyond pour_tilt: " << message;
     EXPECT_NE(message.find("motion.step_attempts"), std::string::npos) << "a step runs at least once: " << message;
+    EXPECT_NE(message.find("domains.living_room.navigate.toward: only a place chooses its spot toward something"),
+              std::string::npos) << message;
+    EXPECT_NE(message.find("domains.living_room.place-on-support.within"), std::string::npos) << "toward needs a reach: " << message;
   }
 }
 

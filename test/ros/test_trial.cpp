@@ -72,10 +72,10 @@ TEST(Trial, AGoalNoObjectCanMeetIsAPlanningFailureWithItsReason) {
   EXPECT_FALSE(trial.states.count("EXECUTE"));
 }
 
-TEST(Trial, ASeatsBackrestIsNoRimAndBothSeatsGround) {
+TEST(Trial, ALivingRoomTrialSetsEachPersonsTableAndItsSeatsGroundWithoutARim) {
   // Lockstep makes this trial the one that once failed: seat_1 measured a vessel 1.57 m wide, in no region.
-  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_seats");
-  EXPECT_EQ(trial.result.outcome, "PLANNED") << trial.result.reason;
+  const Trial trial = awaitTrial("/tmp/grab_tamp_test_trial_seats", {}, 900.0);
+  EXPECT_EQ(trial.result.outcome, "SUCCESS") << trial.result.reason;
   int seats = 0;
   for (const auto& object : trial.record["observed_graph"]["objects"]) {
     if (object["label"] != "seat") continue;
@@ -84,6 +84,13 @@ TEST(Trial, ASeatsBackrestIsNoRimAndBothSeatsGround) {
     EXPECT_FALSE(object["region"].get<std::string>().empty()) << object.dump();
   }
   EXPECT_GE(seats, 2);
+  // Navigation to the tables the grounding chose, perceived objects and not regions of the map.
+  bool to_a_table = false;
+  for (const auto& step : trial.record["plan"]) to_a_table |= step.get<std::string>().find("(navigate sideboard side_table") == 0;
+  EXPECT_TRUE(to_a_table) << trial.record["plan"].dump();
+  // E2E: each person's cup and plate, and the remote between them, as the simulator's evaluator finds them.
+  ASSERT_EQ(trial.record["goals_in_simulator"].size(), 5u) << trial.record["goals_in_simulator"].dump();
+  for (const auto& goal : trial.record["goals_in_simulator"]) EXPECT_TRUE(goal["holds"].get<bool>()) << goal.dump();
 }
 
 // The pid a node reports over its XML-RPC API, or -1.

@@ -55,7 +55,7 @@ objects:
   shape: table
   region: coffee_table_area
   at: [0, 0]
-  yaw: 0.0
+  yaw: 1.5708
   size:
     length: 1.0
     width: 0.6
@@ -65,7 +65,7 @@ objects:
   category: cup
   shape: vessel
   'on': coffee_table
-  at: [-0.3, -0.15]
+  at: [-0.15, -0.3]
   yaw: 0.0
   size:
     radius: 0.04
@@ -76,7 +76,7 @@ objects:
   category: cup
   shape: vessel
   'on': coffee_table
-  at: [-0.3, 0.15]
+  at: [0.15, -0.3]
   yaw: 0.0
   size:
     radius: 0.04
@@ -85,29 +85,33 @@ objects:
   rgba: [0.9, 0.9, 0.95, 1]
 - id: plate_1
   category: plate
-  shape: disc
+  shape: vessel
   'on': coffee_table
-  at: [0.0, -0.15]
+  at: [-0.15, 0.0]
   yaw: 0.0
   size:
     radius: 0.1
-    thickness: 0.015
+    height: 0.035
+    depth: 0.025
+    wall: 0.008
   rgba: [0.95, 0.95, 0.92, 1]
 - id: plate_2
   category: plate
-  shape: disc
+  shape: vessel
   'on': coffee_table
-  at: [0.0, 0.15]
+  at: [0.15, 0.0]
   yaw: 0.0
   size:
     radius: 0.1
-    thickness: 0.015
+    height: 0.035
+    depth: 0.025
+    wall: 0.008
   rgba: [0.95, 0.95, 0.92, 1]
 - id: remote_1
   category: remote
   shape: block
   'on': coffee_table
-  at: [0.3, 0.0]
+  at: [0.0, 0.3]
   yaw: 0.0
   size:
     length: 0.18

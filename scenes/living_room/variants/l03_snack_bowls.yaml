@@ -55,7 +55,7 @@ objects:
   shape: table
   region: coffee_table_area
   at: [0, 0]
-  yaw: 0.0
+  yaw: 1.5708
   size:
     length: 1.0
     width: 0.6

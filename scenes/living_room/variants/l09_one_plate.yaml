@@ -61,7 +61,7 @@ objects:
   shape: table
   region: coffee_table_area
   at: [0, 0]
-  yaw: 0.0
+  yaw: 1.5708
   size:
     length: 1.0
     width: 0.6
@@ -91,13 +91,15 @@ objects:
   rgba: [0.9, 0.9, 0.95, 1]
 - id: plate_1
   category: plate
-  shape: disc
+  shape: vessel
   region: sideboard
   at: [-0.05, 0.0]
   yaw: 0.0
   size:
     radius: 0.1
-    thickness: 0.015
+    height: 0.035
+    depth: 0.025
+    wall: 0.008
   rgba: [0.95, 0.95, 0.92, 1]
 - id: remote_1
   category: remote

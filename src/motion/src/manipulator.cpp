@@ -16,6 +16,7 @@ const double kLowerings[] = {kLift, kLift / 2};  // how far a placed object come
 const double kReleaseClearances[] = {0.005, 0.015, 0.03};  // metres above its support an object is let go
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
 constexpr double kCloseEnough = 1e-3;   // a standing pose this near needs no drive
+constexpr double kOutOfTheWayRadius = 0.3;  // metres around a stand the base found no way to
 constexpr double kPastLimit = 0.05;     // radians past a joint limit that count as at it
 constexpr int kStandingSamples = 120;  // collision-free stands whose reach is checked,
 constexpr int kStandingDraws = 1500;   // of at most this many drawn: most land in the fixtures
@@ -173,7 +174,7 @@ std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isome
     const BasePose base{point.x() - d * std::cos(a) - side * std::sin(a), point.y() - d * std::sin(a) + side * std::cos(a),
                         std::remainder(a + turn(rng_), 2 * M_PI)};
     kinematics_->setBase(base);
-    if (collisions_->armInCollision(driving)) continue;
+    if (outOfTheWay(base) || collisions_->armInCollision(driving)) continue;
     ++stand_tally_.free;
     if (reachableFromHere(poses, checks, &stand_tally_)) found = base;
   }
@@ -188,10 +189,17 @@ std::optional<BasePose> Manipulator::standingPose(const std::vector<Eigen::Isome
 std::optional<BasePose> Manipulator::rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks) {
   const Eigen::VectorXd driving = drivingPosture(kinematics_->arm());
   for (const BasePose& stand : stands_) {
+    if (outOfTheWay(stand)) continue;
     kinematics_->setBase(stand);
     if (!collisions_->armInCollision(driving) && reachableFromHere(poses, checks)) return stand;
   }
   return std::nullopt;
+}
+
+bool Manipulator::outOfTheWay(const BasePose& base) const {
+  return std::any_of(out_of_the_way_.begin(), out_of_the_way_.end(), [&](const BasePose& stand) {
+    return std::hypot(stand.x - base.x, stand.y - base.y) < kOutOfTheWayRadius;
+  });
 }
 
 void Manipulator::remember(const BasePose& stand) {
@@ -321,10 +329,12 @@ Outcome Manipulator::driveBase(const BasePose& goal) {
     // what the posture did not: the nearest free pose next to it will do.
     if (const auto free = freeBaseNear(goal)) path = planner_->planBase(*free, BaseBounds{});
   }
+  if (path.status == PlanStatus::Timeout) out_of_the_way_.push_back(goal);
   if (path.status != PlanStatus::Solved)
     return failed(path.status == PlanStatus::Timeout ? Failure::PlanningTimeout : Failure::Collision,
                   std::string("base: ") + toString(path.status) + " " + path.detail);
   followBasePath(path.waypoints);
+  out_of_the_way_.clear();
   // Stopped a little off its goal, within the margin of a fixture: every
   // arm motion from here would start in collision.
   sync();
@@ -556,6 +566,11 @@ Outcome Manipulator::standAndReach(const std::vector<Eigen::Isometry3d>& hands, 
     reached = moveArmToPose(hands.front());
   }
   return reached;
+}
+
+BasePose Manipulator::basePose() {
+  sync();
+  return kinematics_->base();
 }
 
 Outcome Manipulator::pick(const core::ObjectEvidence& object) {

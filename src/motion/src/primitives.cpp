@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <optional>
 
 #include "grab_tamp/core/text.h"
 #include "grab_tamp/motion/motion_error.h"
@@ -16,6 +18,9 @@ using core::numberInRange;
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
 constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
 constexpr double kSpotClearance = 0.02;
+constexpr double kHandRadius = 0.05;  // metres round the hand site that the wrist and fingers take as they come down
+constexpr double kRoomySpot = 0.05;   // metres from its neighbours at which a spot is as good as any
+constexpr double kOnSurface = 0.05;   // metres an object's bottom may be off a surface it stands on
 // Radians a stick in a vessel may lean from vertical, towards the hand's
 // side or away: a stand that reaches the floor upright may be missing.
 const std::vector<double> kVesselLeans{0.0, -0.3, 0.3};
@@ -124,9 +129,16 @@ class Navigate : public Primitive {
  public:
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
     Manipulator& m = context.manipulator;
+    // Where the hand would be to put something down there: pointing down, or
+    // as it holds what it carries, upright and clear of the top.
     Eigen::Isometry3d over = Eigen::Isometry3d::Identity();
-    over.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // hand pointing down
-    over.translation() = args.region->floor + Eigen::Vector3d(0, 0, context.settings.hover + 0.1);
+    over.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    double above = context.settings.hover + 0.1;
+    if (!m.held().empty()) {
+      over.linear() = m.heldPoseAtGrasp().linear() * m.handInObject().linear();
+      above += heightOf(m.heldEvidence());
+    }
+    over.translation() = args.region->floor + Eigen::Vector3d(0, 0, above);
     const auto stand = m.standingPose({over}, 0.0);
     if (!stand) return m.noStandReaches(args.region->id);
     return m.driveBase(*stand);
@@ -154,24 +166,85 @@ class Pick : public Primitive {
   }
 };
 
-// A free spot for `object` on the region's area, as far from the other
-// objects the belief places there as the grid allows; nullopt when none clears them.
-std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::ObjectEvidence& object, const Belief& belief) {
+// A perceived support's top as a region to stand at and put things on: its
+// measured plane at the object's centre, the area axis-aligned inside its
+// extents (turned by the object's yaw); nullopt without a plane.
+std::optional<RegionInfo> supportTopOf(const core::ObjectEvidence& support) {
+  const auto& top = support.support;
+  const auto& box = support.extents;
+  const auto length = top.length ? top.length : box.length, width = top.width ? top.width : box.width;
+  if (!top.height || !length || !width) return std::nullopt;
+  const double c = std::abs(std::cos(support.yaw)), s = std::abs(std::sin(support.yaw));
+  const double along = length->value / 2, across = width->value / 2;
+  const bool along_x = c >= s;  // the length runs closer to x than to y
+  RegionInfo region{support.id, "surface", centreOf(support), Eigen::Vector2d::Zero(), false};
+  region.floor.z() = top.height->value;
+  const double hx = along_x ? along : across, hy = along_x ? across : along, off = std::min(c, s);
+  region.half_area = Eigen::Vector2d(std::max(0.0, hx - hy * off), std::max(0.0, hy - hx * off));
+  return region;
+}
+
+// Whether `other` stands on the region's area: its bottom at the floor, its
+// centre over the area. By geometry, not by the region it was seen in: an
+// object set on a table belongs to the table's top, not to the floor area below.
+bool standsOn(const core::ObjectEvidence& other, const RegionInfo& region) {
+  const Eigen::Vector3d offset = centreOf(other) - region.floor;
+  const double slack = radiusOf(other);
+  return std::abs(offset.z() - heightOf(other) / 2) < kOnSurface && std::abs(offset.x()) < region.half_area.x() + slack &&
+         std::abs(offset.y()) < region.half_area.y() + slack;
+}
+
+// Where `spot` is farther than `within` from the farthest of `toward`: how much.
+double beyondReach(const Eigen::Vector2d& spot, const std::vector<Eigen::Vector2d>& toward, double within) {
+  double farthest = 0;
+  for (const auto& point : toward) farthest = std::max(farthest, (spot - point).norm());
+  return std::max(0.0, farthest - within);
+}
+
+// What a spot should be near, and where the hand comes down by it.
+struct SpotWish {
+  Eigen::Vector2d robot;        // the base
+  Eigen::Vector2d hand_offset;  // of the hand from the object's centre, horizontally
+  std::vector<Eigen::Vector2d> toward;
+  double within = 0;
+};
+
+// A free spot for `object` on the region's area: within reach of the
+// wish's `toward` as far as can be, then keeping kRoomySpot between the
+// other objects the belief places there and the object or the hand coming
+// down, then nearest the robot (the area fills from its side, leaving room
+// for more); nullopt when none clears them by kSpotClearance.
+std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::ObjectEvidence& object, const Belief& belief,
+                                        const SpotWish& wish) {
   const double radius = radiusOf(object);
   std::optional<Eigen::Vector3d> best;
-  double best_clearance = kSpotClearance;
+  double best_score = -std::numeric_limits<double>::infinity();
   for (double dx = -region.half_area.x() + radius; dx <= region.half_area.x() - radius + 1e-9; dx += kSpotStep)
     for (double dy = -region.half_area.y() + radius; dy <= region.half_area.y() - radius + 1e-9; dy += kSpotStep) {
       const Eigen::Vector3d spot = region.floor + Eigen::Vector3d(dx, dy, 0);
-      double clearance = 1.0 - 1e-3 * std::hypot(dx, dy);  // alone on the region, the centre wins
+      const Eigen::Vector2d hand = spot.head<2>() + wish.hand_offset;
+      double clearance = kRoomySpot;
       for (const auto& [id, other] : belief.objects) {
-        if (id == object.id || lowerCase(other.region) != lowerCase(region.id)) continue;
-        const double gap = (centreOf(other) - spot).head<2>().norm() - radiusOf(other) - radius;
-        clearance = std::min(clearance, gap);
+        if (id == object.id || !standsOn(other, region)) continue;
+        const Eigen::Vector2d at = centreOf(other).head<2>();
+        clearance = std::min({clearance, (at - spot.head<2>()).norm() - radiusOf(other) - radius,
+                              (at - hand).norm() - radiusOf(other) - kHandRadius});
       }
-      if (clearance > best_clearance) best_clearance = clearance, best = spot;
+      if (clearance <= kSpotClearance) continue;
+      const double score =
+          clearance - beyondReach(spot.head<2>(), wish.toward, wish.within) - 1e-3 * (spot.head<2>() - wish.robot).norm();
+      if (score > best_score) best_score = score, best = spot;
     }
   return best;
+}
+
+// Where the perceived objects of `categories` stand.
+std::vector<Eigen::Vector2d> positionsOf(const std::vector<std::string>& categories, const Belief& belief) {
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& [id, object] : belief.objects)
+    if (std::find(categories.begin(), categories.end(), object.label) != categories.end())
+      points.emplace_back(object.position[0], object.position[1]);
+  return points;
 }
 
 class Place : public Primitive {
@@ -179,22 +252,22 @@ class Place : public Primitive {
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
     Manipulator& m = context.manipulator;
     if (Outcome held = holding(*args.object, m); !held) return held;
-    Eigen::Vector3d bottom;
-    if (args.target) {  // on an object's support top
-      if (!args.target->support.height) return failed(Failure::PreconditionNotMet, args.target->id + " has no support top");
-      bottom = centreOf(*args.target);
-      bottom.z() = args.target->support.height->value;
-    } else {
-      const auto spot = freeSpot(*args.region, *args.object, context.belief);
-      if (!spot) return failed(Failure::PreconditionNotMet, args.region->id + " has no free spot for " + args.object->id);
-      bottom = *spot;
-    }
+    std::optional<RegionInfo> top;
+    if (args.target && !(top = supportTopOf(*args.target)))
+      return failed(Failure::PreconditionNotMet, args.target->id + " has no support top");
+    const RegionInfo& surface = args.target ? *top : *args.region;
     // The hand sits over the grasp point, not necessarily over the object's centre.
     const Eigen::Vector3d grasp_offset = m.heldPoseAtGrasp().linear() * m.handInObject().translation();
+    const BasePose base = m.basePose();
+    const SpotWish wish{Eigen::Vector2d(base.x, base.y), grasp_offset.head<2>(), positionsOf(args.binding->toward, context.belief),
+                        args.binding->within};
+    const auto spot = freeSpot(surface, *args.object, context.belief, wish);
+    if (!spot) return failed(Failure::PreconditionNotMet, surface.id + " has no free spot for " + args.object->id);
+    const Eigen::Vector3d bottom = *spot;
     const Outcome placed = m.place(bottom + Eigen::Vector3d(grasp_offset.x(), grasp_offset.y(), 0));
     if (placed) {
       args.object->position[2] = bottom.z() + heightOf(*args.object) / 2;
-      args.object->region = args.region ? args.region->id : args.target->region;
+      args.object->region = surface.id;
     }
     return believeReleased(placed, *args.object, m);
   }
@@ -329,7 +402,7 @@ Requirement requirementOf(const std::string& primitive) {
 
 ActionBinding readBinding(const FieldReader& r, const std::string& path) {
   ActionBinding binding;
-  r.rejectUnknownKeys({"primitive", "object", "target", "region"});
+  r.rejectUnknownKeys({"primitive", "object", "target", "region", "toward", "within"});
   binding.primitive = r.requiredString("primitive");
   const auto& known = knownPrimitives();
   if (!binding.primitive.empty() && std::find(known.begin(), known.end(), binding.primitive) == known.end())
@@ -343,6 +416,10 @@ ActionBinding readBinding(const FieldReader& r, const std::string& path) {
   binding.object = position("object");
   binding.target = position("target");
   binding.region = position("region");
+  binding.toward = r.stringList("toward", false);
+  if (!binding.toward.empty() && binding.primitive != "place")
+    r.diagnostics().add(core::childPath(path, "toward"), "only a place chooses its spot toward something");
+  if (!binding.toward.empty()) binding.within = numberInRange(r, "within", 0.0, 5.0);
   const Requirement needs = requirementOf(binding.primitive);
   if (needs.object && binding.object < 0) r.diagnostics().add(path, "primitive " + binding.primitive + " needs an object position");
   if (needs.target && binding.target < 0) r.diagnostics().add(path, "primitive " + binding.primitive + " needs a target position");
@@ -452,11 +529,18 @@ Outcome ActionExecutor::execute(const std::string& action, const std::vector<std
     return found_one;
   };
   const auto object = [&](const std::string& name) { return belief_.object(name); };
-  const auto region = [&](const std::string& name) { return belief_.region(name); };
+  std::optional<RegionInfo> support_top;  // a location that is a perceived support, not a region of the map
+  const auto region = [&](const std::string& name) -> const RegionInfo* {
+    if (const RegionInfo* known = belief_.region(name)) return known;
+    const core::ObjectEvidence* support = belief_.object(name);
+    if (support && (support_top = supportTopOf(*support))) return &*support_top;
+    return nullptr;
+  };
   PrimitiveArgs resolved;
+  resolved.binding = &binding;
   resolved.object = resolve(binding.object, object, "object", " is not in the belief");
   resolved.target = resolve(binding.target, object, "object", " is not in the belief");
-  resolved.region = resolve(binding.region, region, "region", " is not known");
+  resolved.region = resolve(binding.region, region, "location", " is neither a region nor a perceived support");
   if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
   return runRecovering(*found->second.second, resolved);
 }

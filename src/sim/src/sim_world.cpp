@@ -189,7 +189,8 @@ std::string SimWorld::objectBetweenFingers() const {
     for (const auto& [pad, other] : {std::pair{contact.geom1, contact.geom2}, std::pair{contact.geom2, contact.geom1}}) {
       const int side = pad == left ? 1 : pad == right ? 2 : 0;
       const std::string object = objectOfGeom(model(), other);
-      if (side && !object.empty()) touching[object] |= side;
+      const bool graspable = !object.empty() && mj_name2id(model(), mjOBJ_EQUALITY, graspWeldName(object).c_str()) >= 0;
+      if (side && graspable) touching[object] |= side;  // not the table the pads press on
     }
   }
   for (const auto& [object, sides] : touching)

@@ -134,6 +134,8 @@ class Manipulator {
   // hand reaches horizontally, away from the base).
   Outcome articulate(const std::string& region, const Eigen::Vector3d& front, bool open);
 
+  // Where the base stands now, by the world's state.
+  BasePose basePose();
   const std::string& held() const { return held_; }
   // What was perceived of the held object, and its pose then (upright at
   // the perceived centre, turned by the perceived yaw).
@@ -190,6 +192,7 @@ class Manipulator {
   bool armGoesFromTo(const Eigen::VectorXd& from, const Eigen::VectorXd& to);
   bool withinReach(const Eigen::Isometry3d& pose);
   bool reachableFromHere(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks, StandTally* tally = nullptr);
+  bool outOfTheWay(const BasePose& base) const;
   std::optional<BasePose> rememberedStand(const std::vector<Eigen::Isometry3d>& poses, const PoseChecks& checks);
   void remember(const BasePose& stand);
   Outcome standAndReach(const std::vector<Eigen::Isometry3d>& hands, double heading,
@@ -220,6 +223,9 @@ class Manipulator {
   std::function<void(const std::string&)> phase_;
   std::optional<Eigen::VectorXd> carry_posture_;  // how the arm holds what it carries while the base drives
   std::deque<BasePose> stands_;  // the latest stands found, newest first
+  // Stands the base found no way to from where it stood (a pocket between
+  // furniture): not drawn again until the base has driven somewhere.
+  std::vector<BasePose> out_of_the_way_;
   bool escaping_ = false;  // rising out of a start in collision, once
 };
 

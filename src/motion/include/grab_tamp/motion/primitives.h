@@ -2,9 +2,11 @@
 // The plan's symbolic actions as motions. Each PDDL action of a domain is
 // bound (config/primitives.yaml) to one Primitive, chosen by name, and says
 // which of its arguments are the primitive's object, target and region:
-//   navigate  drive to where the region is in reach
+//   navigate  drive to where the location is in reach
 //   open_region, close_region  work a region's articulation from its front
-//   pick, place  (place: on a free spot of a region or on a target's support top)
+//   pick, place  (place: on a free spot of a region or of a target's support top)
+// A location or region argument names a region of the map or a perceived
+// object with a support top (a table the grounding chose).
 //   pour      tilt the object (a source) with its opening over the target's
 //   stir      strokes of the object's free end to the target's inner floor
 //   insert    lower the object's free end into the target and let go
@@ -41,6 +43,11 @@ struct Belief {
 struct ActionBinding {
   std::string primitive;
   int object = -1, target = -1, region = -1;  // argument positions, -1 when unused
+  // place: the categories of perceived objects every one of which the spot
+  // should lie `within` metres of (seats whose people reach it); the spot
+  // nearest the robot of those that do.
+  std::vector<std::string> toward;
+  double within = 0;
 };
 
 struct PrimitiveSettings {
@@ -70,6 +77,7 @@ struct PrimitiveArgs {
   core::ObjectEvidence* object = nullptr;
   core::ObjectEvidence* target = nullptr;
   const RegionInfo* region = nullptr;
+  const ActionBinding* binding = nullptr;  // its toward and within
 };
 
 class Primitive {
