@@ -1,14 +1,16 @@
 #!/usr/bin/python3
-"""Runs trials up to PLAN over variants and seeds, each trial in its own ROS
-master, and prints one row per trial and a summary per domain.
+"""Runs trials up to PLAN (or whole, --until execute) over variants and seeds,
+each trial in its own ROS master, and prints one row per trial and a summary
+per domain.
 
 A feasible variant's trial counts when it ends PLANNED with a plan for every
-goal of the spec. An infeasible variant's counts when it ends in the outcome
+goal of the spec; run whole, when it ends in SUCCESS with every goal true in
+the simulator. An infeasible variant's counts when it ends in the outcome
 its file states (`infeasible.expect.outcome`) with a reason that names every
 one of `infeasible.expect.names`: refused, and for its stated cause.
 
   scripts/sweep_plan.py [--seeds 0-4] [--jobs 2] [--variants 'l0*'] [--domains kitchen,workshop]
-                        [--output DIR] [--timeout 180] [--require-all]
+                        [--output DIR] [--timeout 180] [--require-all] [--until plan|execute]
 
 Needs the built workspace (scripts/build.sh). Each trial's trial.json and
 ROS logs stay in OUTPUT/DOMAIN/VARIANT/seed-N/; sweep.jsonl holds the rows.
@@ -72,8 +74,8 @@ def free_port():
                 continue
 
 
-def launch_trial(domain, variant, seed, output, timeout, launch_args=()):
-    """Runs trial.launch until PLAN in a master of its own, with further
+def launch_trial(domain, variant, seed, output, timeout, until="plan", launch_args=()):
+    """Runs trial.launch until PLAN (or whole) in a master of its own, with further
     `launch_args` ("name:=value"); returns its record (or None) and wall seconds."""
     output.mkdir(parents=True, exist_ok=True)
     record_path = output / "trial.json"
@@ -83,7 +85,7 @@ def launch_trial(domain, variant, seed, output, timeout, launch_args=()):
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_LOG_DIR=str(output / "log"),
                ROS_HOSTNAME="127.0.0.1", PATH="/usr/bin:/bin:" + os.environ.get("PATH", ""))
     command = ["bash", "-c", 'source "$0" && exec roslaunch -p "$1" grab_tamp trial.launch "${@:2}"', str(SETUP),
-               str(port), f"domain:={domain}", f"variant:={variant}", f"seed:={seed}", "until:=plan",
+               str(port), f"domain:={domain}", f"variant:={variant}", f"seed:={seed}", f"until:={until}",
                "record:=false", f"output_dir:={output}", *launch_args]
     start = time.monotonic()
     with open(output / "launch.log", "w") as log:
@@ -134,6 +136,12 @@ def judge(variant_file, record):
     if record is None:
         return False, "no trial.json (the launch died or timed out; see launch.log)"
     outcome, reason = record.get("outcome", ""), record.get("reason", "")
+    if variant_file.get("feasible", True) and outcome == "SUCCESS":
+        goals = record.get("goals_in_simulator", [])
+        failing = [goal["goal"] for goal in goals if not goal["holds"]]
+        if not goals or failing:
+            return False, "SUCCESS, but in the simulator: " + ("; ".join(failing) or "no goals checked")
+        return True, f"{len(record['plan'])} steps, {len(goals)} goals true in the simulator"
     if variant_file.get("feasible", True):
         if outcome != "PLANNED":
             return False, f"{outcome}: {reason}"
@@ -152,8 +160,8 @@ def judge(variant_file, record):
 
 
 def run_one(job):
-    domain, variant, variant_file, seed, output, timeout = job
-    record, seconds = launch_trial(domain, variant, seed, output / domain / variant / f"seed-{seed}", timeout)
+    domain, variant, variant_file, seed, output, timeout, until = job
+    record, seconds = launch_trial(domain, variant, seed, output / domain / variant / f"seed-{seed}", timeout, until)
     counts, why = judge(variant_file, record)
     return {"domain": domain, "variant": variant, "seed": seed, "feasible": variant_file.get("feasible", True),
             "outcome": record.get("outcome", "") if record else "NO_RECORD", "counts": counts, "why": why,
@@ -169,7 +177,7 @@ def print_row(row, done, total):
 
 
 def summarize(rows):
-    print("\n| domain | feasible runs with a plan for every goal | infeasible runs refused for the stated cause | median wall s |")
+    print("\n| domain | feasible runs with a plan for every goal (or, run whole, every goal true) | infeasible runs refused for the stated cause | median wall s |")
     print("|---|---|---|---|")
     totals = {True: [0, 0], False: [0, 0]}
     for domain in sorted({row["domain"] for row in rows}):
@@ -197,6 +205,7 @@ def main():
     parser.add_argument("--output", default="/tmp/grab_tamp_sweep", help="trial folders and sweep.jsonl")
     parser.add_argument("--timeout", type=float, default=180.0, help="wall seconds one trial may take")
     parser.add_argument("--require-all", action="store_true", help="exit 1 unless every trial counts")
+    parser.add_argument("--until", choices=("plan", "execute"), default="plan", help="execute: whole trials, judged by the evaluator")
     args = parser.parse_args()
     if not SETUP.exists():
         sys.exit(f"sweep_plan: {SETUP} is missing: build first (scripts/build.sh)")
@@ -204,7 +213,7 @@ def main():
     wanted = [v for v in variants(domains, args.variants)
               if args.feasibility == "all" or v[2].get("feasible", True) == (args.feasibility == "feasible")]
     output = pathlib.Path(args.output)
-    jobs = [(domain, variant, data, seed, output, args.timeout) for domain, variant, data in wanted
+    jobs = [(domain, variant, data, seed, output, args.timeout, args.until) for domain, variant, data in wanted
             for seed in seeds_of(args.seeds)]
     if not jobs:
         sys.exit("sweep_plan: no variant matches")

@@ -24,6 +24,19 @@ class SweepJudge(unittest.TestCase):
         self.assertFalse(counts)
         self.assertIn("role 'cup'", why)
 
+    def test_a_whole_trial_counts_when_the_simulator_finds_every_goal_true(self):
+        held = {"goal": "cup_1 near seat_left", "holds": True}
+        dropped = {"goal": "remote reachable from both seats: remote_1 is on the floor", "holds": False}
+        success = dict(PLANNED, outcome="SUCCESS", goals_in_simulator=[held])
+        self.assertTrue(judge(FEASIBLE, success)[0])
+        counts, why = judge(FEASIBLE, dict(success, goals_in_simulator=[held, dropped]))
+        self.assertFalse(counts)
+        self.assertIn("on the floor", why)
+        self.assertFalse(judge(FEASIBLE, dict(success, goals_in_simulator=[]))[0])
+        counts, why = judge(FEASIBLE, dict(PLANNED, outcome="EXECUTION_FAILURE", reason="step 3 (navigate): IK failure"))
+        self.assertFalse(counts)
+        self.assertIn("step 3", why)
+
     def test_an_infeasible_variant_counts_only_for_its_stated_cause(self):
         refused = {"outcome": "GROUNDING_FAILURE", "reason": "role instances coffee_cup#1, coffee_cup#2 ..."}
         self.assertTrue(judge(ONE_CUP, refused)[0])

@@ -65,7 +65,7 @@ objects:
   category: cup
   shape: vessel
   'on': coffee_table
-  at: [-0.15, -0.3]
+  at: [-0.15, -0.35]
   yaw: 0.0
   size:
     radius: 0.04
@@ -76,7 +76,7 @@ objects:
   category: cup
   shape: vessel
   'on': coffee_table
-  at: [0.15, -0.3]
+  at: [-0.15, 0.35]
   yaw: 0.0
   size:
     radius: 0.04
@@ -87,7 +87,7 @@ objects:
   category: plate
   shape: vessel
   'on': coffee_table
-  at: [-0.15, 0.0]
+  at: [0.12, -0.22]
   yaw: 0.0
   size:
     radius: 0.1
@@ -99,7 +99,7 @@ objects:
   category: plate
   shape: vessel
   'on': coffee_table
-  at: [0.15, 0.0]
+  at: [0.12, 0.22]
   yaw: 0.0
   size:
     radius: 0.1
@@ -111,8 +111,8 @@ objects:
   category: remote
   shape: block
   'on': coffee_table
-  at: [0.0, 0.3]
-  yaw: 0.0
+  at: [-0.18, 0.0]
+  yaw: 1.5708
   size:
     length: 0.18
     width: 0.05

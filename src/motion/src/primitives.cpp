@@ -18,7 +18,7 @@ using core::numberInRange;
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
 constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
 constexpr double kSpotClearance = 0.02;
-constexpr double kHandRadius = 0.05;  // metres round the hand site that the wrist and fingers take as they come down
+constexpr double kHandRadius = 0.07;  // metres round the hand site that the wrist and fingers take as they come down
 constexpr double kRoomySpot = 0.05;   // metres from its neighbours at which a spot is as good as any
 constexpr double kOnSurface = 0.05;   // metres an object's bottom may be off a surface it stands on
 // Radians a stick in a vessel may lean from vertical, towards the hand's
