@@ -103,8 +103,8 @@ TEST(Predicates, FitsOnChecksExtentsAndFreeArea) {
 
 TEST(Predicates, NearSeatAndNearWorkpieceUsePlanarDistance) {
   const ObjectEvidence seat = Evidence("s", "sofa").at(0.0, 0.0, 0.4);
-  EXPECT_EQ(truthOf("NEAR_SEAT", {Evidence("t", "table").at(0.6, 0.8, 0.5), seat}), Truth::Satisfied);  // 1.0 m
-  EXPECT_EQ(truthOf("NEAR_SEAT", {Evidence("t", "table").at(0.61, 0.8, 0.5), seat}), Truth::Violated);
+  EXPECT_EQ(truthOf("NEAR_SEAT", {Evidence("t", "table").at(0.66, 0.88, 0.5), seat}), Truth::Satisfied);  // 1.1 m
+  EXPECT_EQ(truthOf("NEAR_SEAT", {Evidence("t", "table").at(0.67, 0.88, 0.5), seat}), Truth::Violated);
   const ObjectEvidence work = Evidence("w", "workpiece").at(1.0, 1.0);
   EXPECT_EQ(truthOf("NEAR_WORKPIECE", {Evidence("d", "driver").at(1.5999, 1.0), work}), Truth::Satisfied);
   EXPECT_EQ(truthOf("NEAR_WORKPIECE", {Evidence("d", "driver").at(1.61, 1.0), work}), Truth::Violated);
