@@ -2,15 +2,15 @@
 // The plan's symbolic actions as motions. Each PDDL action of a domain is
 // bound (config/primitives.yaml) to one Primitive, chosen by name, and says
 // which of its arguments are the primitive's object, target and region:
-//   navigate  drive to where the location is in reach
+//   navigate  drive to where the region is in reach
 //   open_region, close_region  work a region's articulation from its front
 //   pick, place  (place: on a free spot of a region or of a target's support top)
-// A location or region argument names a region of the map or a perceived
-// object with a support top (a table the grounding chose).
 //   pour      tilt the object (a source) with its opening over the target's
 //   stir      strokes of the object's free end to the target's inner floor
 //   insert    lower the object's free end into the target and let go
 //   fasten    the object's (a tool's) free end onto the target's top, turned
+// A region argument names a region of the map or a perceived object with a
+// support top (a table the grounding chose).
 // An action that holds nothing at its start picks its object first; pour and
 // stir put the object back where it came from. What the executor knows of
 // the scene is its Belief: the perceived objects, updated as it moves them,
@@ -44,8 +44,8 @@ struct ActionBinding {
   std::string primitive;
   int object = -1, target = -1, region = -1;  // argument positions, -1 when unused
   // place: the categories of perceived objects every one of which the spot
-  // should lie `within` metres of (seats whose people reach it); the spot
-  // nearest the robot of those that do.
+  // should lie `within` metres of (seats whose people reach it), as far as
+  // the surface allows.
   std::vector<std::string> toward;
   double within = 0;
 };
