@@ -217,6 +217,9 @@ struct SpotWish {
 std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::ObjectEvidence& object, const Belief& belief,
                                         const SpotWish& wish) {
   const double radius = radiusOf(object);
+  std::vector<const core::ObjectEvidence*> neighbours;
+  for (const auto& [id, other] : belief.objects)
+    if (id != object.id && standsOn(other, region)) neighbours.push_back(&other);
   std::optional<Eigen::Vector3d> best;
   double best_score = -std::numeric_limits<double>::infinity();
   for (double dx = -region.half_area.x() + radius; dx <= region.half_area.x() - radius + 1e-9; dx += kSpotStep)
@@ -224,11 +227,10 @@ std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::Ob
       const Eigen::Vector3d spot = region.floor + Eigen::Vector3d(dx, dy, 0);
       const Eigen::Vector2d hand = spot.head<2>() + wish.hand_offset;
       double clearance = kRoomySpot;
-      for (const auto& [id, other] : belief.objects) {
-        if (id == object.id || !standsOn(other, region)) continue;
-        const Eigen::Vector2d at = centreOf(other).head<2>();
-        clearance = std::min({clearance, (at - spot.head<2>()).norm() - radiusOf(other) - radius,
-                              (at - hand).norm() - radiusOf(other) - kHandRadius});
+      for (const core::ObjectEvidence* other : neighbours) {
+        const Eigen::Vector2d at = centreOf(*other).head<2>();
+        clearance = std::min({clearance, (at - spot.head<2>()).norm() - radiusOf(*other) - radius,
+                              (at - hand).norm() - radiusOf(*other) - kHandRadius});
       }
       if (clearance <= kSpotClearance) continue;
       const double score =
