@@ -21,3 +21,4 @@ int32[] tip_read_counts              # (parallel arrays; empty where tip_type wa
 grab_tamp/Measurement tip_size
 grab_tamp/Measurement grasp_width
 grab_tamp/Measurement nominal_size   # a screw's shank diameter, a hole's width, as recognised
+float64[] thin_end                   # elongated, ends unlike: [x, y, z] from the centre to its thinner end's middle; empty if unknown

@@ -55,6 +55,7 @@ Json evidenceToJson(const grab_tamp::ObjectEvidence& e) {
   for (size_t i = 0; i < e.tip_read_types.size(); ++i) object["tip"]["readings"][e.tip_read_types[i]] = e.tip_read_counts[i];
   object["grasp_width"] = measurementToJson(e.grasp_width);
   object["nominal_size"] = measurementToJson(e.nominal_size);
+  if (!e.thin_end.empty()) object["thin_end"] = e.thin_end;
   return object;
 }
 
@@ -92,6 +93,7 @@ grab_tamp::ObjectEvidence evidenceToMsg(const core::ObjectEvidence& e) {
   msg.tip_size = measurementToMsg(e.tip.size);
   msg.grasp_width = measurementToMsg(e.grasp_width);
   msg.nominal_size = measurementToMsg(e.nominal_size);
+  if (e.thin_end) msg.thin_end.assign(e.thin_end->begin(), e.thin_end->end());
   return msg;
 }
 

@@ -125,6 +125,19 @@ TEST(ObservedGraph, TipReadingsTravelInJsonAndMustAgreeWithTheType) {
     EXPECT_NE(errors.find(expected), std::string::npos) << expected << "\n" << errors;
 }
 
+TEST(ObservedGraph, AThinEndTravelsInJsonAsThreeCoordinates) {
+  const ObservedGraph graph = graphFromJson(parseJsonText(R"({"objects": [
+    {"id": "screw_1", "label": "screw", "thin_end": [-0.012, 0.009, -0.002]}]})", "g.json"), "g.json");
+  const auto& thin_end = graph.findObject("screw_1")->thin_end;
+  ASSERT_TRUE(thin_end);
+  EXPECT_DOUBLE_EQ((*thin_end)[0], -0.012);
+  EXPECT_DOUBLE_EQ((*thin_end)[2], -0.002);
+  EXPECT_EQ(graphToJson(graphFromJson(graphToJson(graph), "again")), graphToJson(graph));
+  EXPECT_NE(graphErrors(R"({"objects": [{"id": "a", "label": "screw", "thin_end": [0.01, "up", 0]}]})")
+                .find("objects[0].thin_end: expected [x, y, z] in metres from the centre"),
+            std::string::npos);
+}
+
 TEST(ObservedGraph, PlacedMeansInARegionTheFixtureARegionIsNamedAfterOrOnAnObject) {
   ObservedGraph graph;
   graph.addRegion({"workbench", "surface", true, {}, true});

@@ -137,6 +137,20 @@ TEST(Geometry, ACapsuleSpoonIsLongAndSlenderWithItsYaw) {
     EXPECT_GT(g.extents.length->value / g.extents.width->value, 3.0);
     EXPECT_NEAR(g.yaw, 0.6, 0.05);
     EXPECT_FALSE(g.cavity.opening);
+    EXPECT_FALSE(g.thin_end) << "its two ends look alike";
+  }
+}
+
+TEST(Geometry, APartWithAThickAndAThinEndPointsToTheThinEndOnItsAxis) {
+  for (double yaw : {0.4, 2.8}) {
+    ShapeSampler sampler(0.002, 0.001, 3);
+    sampler.lyingPart(0.1, 0.2, yaw, 0.09, 0.03, 0.11, 0.004);  // a driver: the handle, then the shaft
+    const ObjectGeometry g = measured(sampler.cloud());
+    ASSERT_TRUE(g.thin_end) << "yaw " << yaw;
+    const Eigen::Vector3d to_thin((*g.thin_end)[0], (*g.thin_end)[1], (*g.thin_end)[2]);
+    EXPECT_GT(to_thin.dot(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)), 0.09) << "along the shaft, past the centre";
+    EXPECT_NEAR(to_thin.head<2>().norm(), 0.1, 0.01) << "half its length";
+    EXPECT_NEAR(g.position[2] + to_thin.z(), 0.03, 0.004) << "on the handle's axis";
   }
 }
 

@@ -151,6 +151,7 @@ void refineEvidence(ObjectEvidence& known, const ObjectEvidence& observation) {
   known.tip.size = fuse(known.tip.size, observation.tip.size);
   known.grasp_width = fuseSeenSize(known.grasp_width, observation.grasp_width);
   known.nominal_size = fuse(known.nominal_size, observation.nominal_size);
+  if (observation.thin_end) known.thin_end = observation.thin_end;  // the latest view that told the ends apart
 }
 
 }  // namespace grab_tamp::core

@@ -171,7 +171,7 @@ std::map<std::string, int> readTypeReadings(const FieldReader& tip) {
 ObjectEvidence readEvidence(const FieldReader& reader) {
   ObjectEvidence evidence;
   reader.rejectUnknownKeys({"id", "label", "score", "region", "views", "position", "yaw", "extents", "cavity",
-                            "support", "tip", "grasp_width", "nominal_size"});
+                            "support", "tip", "grasp_width", "nominal_size", "thin_end"});
   evidence.id = reader.requiredString("id");
   evidence.label = reader.requiredString("label");
   evidence.score = reader.optionalNumber("score", 1.0);
@@ -209,6 +209,13 @@ ObjectEvidence readEvidence(const FieldReader& reader) {
   });
   evidence.grasp_width = readSize(reader, "grasp_width");
   evidence.nominal_size = readSize(reader, "nominal_size");
+  const Json& thin_end = reader.array("thin_end", false);
+  if (!thin_end.empty()) {
+    if (thin_end.size() != 3 || !std::all_of(thin_end.begin(), thin_end.end(), [](const Json& v) { return v.is_number(); }))
+      reader.diagnostics().add(childPath(reader.path(), "thin_end"), "expected [x, y, z] in metres from the centre");
+    else
+      evidence.thin_end = {thin_end[0].get<double>(), thin_end[1].get<double>(), thin_end[2].get<double>()};
+  }
   return evidence;
 }
 
@@ -237,6 +244,7 @@ Json evidenceToJson(const ObjectEvidence& e) {
   if (!tip.empty()) object["tip"] = tip;
   putQuantity(object, "grasp_width", e.grasp_width);
   putQuantity(object, "nominal_size", e.nominal_size);
+  if (e.thin_end) object["thin_end"] = *e.thin_end;
   return object;
 }
 

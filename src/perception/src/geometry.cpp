@@ -18,6 +18,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kLeafGrowth = 1.5f;
+constexpr double kElongated = 2.0;     // length over width beyond which the two ends are compared
+constexpr double kThickerEnd = 1.5;    // cross-section over the other end's that makes an end the thicker
+constexpr size_t kMinEndPoints = 4;    // points an end third needs to be compared
 constexpr double kClusterLeaves = 2.5;  // points this many voxels apart still belong to one object
 constexpr double kHorizontalTolerance = 5.0 * kPi / 180.0;
 constexpr int kSupportIterations = 200;
@@ -97,6 +100,40 @@ std::pair<double, double> robustRange(std::vector<double> values, double q) {
   return {quantile(values, q), quantile(values, 1.0 - q)};
 }
 
+// Of an elongated cloud measured along its major axis (`major`, whose
+// positive direction has heading `major_heading`; `minor` across it), from
+// the centre (`centre`, at `centre_major` on that axis) to the middle of the
+// end third whose cross-section, height above `bottom` times width, is
+// smaller than the other's by kThickerEnd: a screw's shank, a driver's tip.
+// The thick end rests on the support and the part is straight: its axis
+// lies half the thick end's width above `bottom` (a top seen from above
+// is noisier than a width). nullopt where the ends look alike.
+std::optional<std::array<double, 3>> thinEnd(const std::vector<double>& major, const std::vector<double>& minor,
+                                             const std::vector<double>& heights, double bottom, double major_heading,
+                                             const std::array<double, 3>& centre, double centre_major, double q) {
+  const auto [low, high] = robustRange(major, q);
+  const double third = (high - low) / 3;
+  std::vector<double> minor_at[2], height_at[2];
+  for (size_t i = 0; i < major.size(); ++i) {
+    const int end = major[i] < low + third ? 0 : major[i] > high - third ? 1 : -1;
+    if (end < 0) continue;
+    minor_at[end].push_back(minor[i]);
+    height_at[end].push_back(heights[i]);
+  }
+  double section[2], width[2];
+  for (int end : {0, 1}) {
+    if (minor_at[end].size() < kMinEndPoints) return std::nullopt;
+    const auto [minor_low, minor_high] = robustRange(minor_at[end], q);
+    width[end] = minor_high - minor_low;
+    section[end] = (quantile(height_at[end], 1.0 - q) - bottom) * width[end];
+  }
+  const int thin = section[1] * kThickerEnd < section[0] ? 1 : section[0] * kThickerEnd < section[1] ? 0 : -1;
+  if (thin < 0) return std::nullopt;
+  const double along = (thin ? high : low) - centre_major;
+  return std::array<double, 3>{along * std::cos(major_heading), along * std::sin(major_heading),
+                               bottom + width[1 - thin] / 2 - centre[2]};
+}
+
 void measureBox(const Cloud& cloud, std::optional<double> standing_on, const GeometrySettings& s, const Uncertainty& u,
                 ObjectGeometry& g) {
   const cv::RotatedRect box = cv::minAreaRect(planar(cloud));
@@ -124,6 +161,9 @@ void measureBox(const Cloud& cloud, std::optional<double> standing_on, const Geo
   g.extents.width = u.extent(std::min(a, b));
   g.extents.height = Quantity{z_high - bottom, std::sqrt(2.0) * u.edge};
   g.grasp_width = g.extents.width;
+  if (std::max(a, b) > kElongated * std::min(a, b))
+    g.thin_end = a >= b ? thinEnd(along, across, heights, bottom, angle, g.position, centre_a, s.extent_quantile)
+                        : thinEnd(across, along, heights, bottom, angle + kPi / 2, g.position, centre_b, s.extent_quantile);
 }
 
 // A round vessel seen from one side shows a box as deep as half its body,

@@ -62,6 +62,7 @@ core::ObjectEvidence evidenceOf(const MergedObject& merged, const ObjectGeometry
   evidence.cavity = geometry.cavity;
   evidence.support = geometry.support;
   evidence.grasp_width = geometry.grasp_width;
+  evidence.thin_end = geometry.thin_end;
   core::addTipReadings(evidence.tip, merged.tip_readings);
   evidence.tip.size = merged.best.tip_size;
   evidence.nominal_size = merged.best.nominal_size;

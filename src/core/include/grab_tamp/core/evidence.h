@@ -78,6 +78,10 @@ struct ObjectEvidence {
   // The size a fastener or its seat is made to (a screw's shank diameter, a
   // hole's width), read by fine-grained recognition: depth cannot resolve it.
   MaybeQuantity nominal_size;
+  // Of an elongated object whose ends differ (a screw's head, a driver's
+  // handle): from its centre to the middle of its thinner end, on its axis
+  // (metres, world frame).
+  std::optional<std::array<double, 3>> thin_end;
 };
 
 // Merges a newer observation of the same object into `known`: measurements

@@ -44,6 +44,7 @@ struct ObjectGeometry {
   core::Cavity cavity;
   core::SupportTop support;                 // without free_area: that needs the other objects
   core::MaybeQuantity grasp_width;
+  std::optional<std::array<double, 3>> thin_end;  // see core::ObjectEvidence::thin_end
   size_t points = 0;
 };
 
