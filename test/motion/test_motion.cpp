@@ -361,6 +361,38 @@ TEST(Grasps, AStickIsHeldFirstNearTheRobotsEndLeaningTowardsTheOther) {
   EXPECT_GT(grasps.front().hand.linear().col(0).dot(along), 0.3) << "the first grasp does not lean towards the far end";
 }
 
+core::ObjectEvidence lyingPart(double length, double width, double height) {
+  core::ObjectEvidence part;
+  part.position = {0.8, -0.5, 0.63};
+  part.yaw = 0.3;
+  part.extents.length = core::Quantity{length, 0.001};
+  part.extents.width = core::Quantity{width, 0.001};
+  part.extents.height = core::Quantity{height, 0.001};
+  return part;
+}
+
+TEST(Grasps, AShortStickIsHeldOnItselfNotPastItsEnds) {
+  const core::ObjectEvidence screw = lyingPart(0.027, 0.005, 0.008);
+  const Eigen::Vector3d along(std::cos(screw.yaw), std::sin(screw.yaw), 0.0);
+  const std::vector<Grasp> grasps = graspsFor(screw, Eigen::Vector2d(0.2, -0.5), GraspSettings{});
+  ASSERT_FALSE(grasps.empty());
+  for (size_t i = 0; i < grasps.size(); ++i)
+    EXPECT_LE(std::abs((grasps[i].hand.translation() - Eigen::Vector3d(0.8, -0.5, 0.63)).dot(along)), 0.027 / 4 + 1e-9)
+        << "candidate " << i;
+}
+
+TEST(Grasps, APartIsHeldFirstAtItsThickEndStraightDownUprightOnceItsThinEndPointsDown) {
+  core::ObjectEvidence driver = lyingPart(0.2, 0.06, 0.06);
+  const Eigen::Vector3d along(std::cos(driver.yaw), std::sin(driver.yaw), 0.0);
+  driver.thin_end = {-0.1 * along.x(), -0.1 * along.y(), 0.0};  // the shaft points back at the robot
+  const std::vector<Grasp> grasps = graspsFor(driver, Eigen::Vector2d(0.2, -0.5), GraspSettings{});
+  ASSERT_FALSE(grasps.empty());
+  const Eigen::Isometry3d& first = grasps.front().hand;
+  EXPECT_GT((first.translation() - Eigen::Vector3d(0.8, -0.5, 0.63)).dot(along), 0.05) << "not near the thick end";
+  EXPECT_NEAR(first.linear().col(0).z(), -1.0, 1e-9) << "not straight down";
+  EXPECT_NEAR(first.linear().col(2).dot(along), 1.0, 1e-9) << "the hand's up, once the shaft points down, is not towards the handle";
+}
+
 TEST(TimeParameterization, StaysWithinTheLimitsAndStopsAtEveryWaypoint) {
   const std::vector<Eigen::VectorXd> waypoints{Eigen::Vector2d(0, 0), Eigen::Vector2d(1.0, -0.5), Eigen::Vector2d(1.05, 0.2)};
   const double v = 1.0, a = 2.0, step = 0.005;

@@ -31,7 +31,7 @@ Grasp withPregraspAbove(const Eigen::Isometry3d& hand, double width, double appr
   return grasp;
 }
 
-const double kPitches[] = {0.8, 0.5, 1.1, 0.0};  // radians from straight down a top grasp leans towards its far side
+const std::vector<double> kPitches{0.8, 0.5, 1.1, 0.0};  // radians from straight down a top grasp leans towards its far side
 constexpr double kMaxInwardPitch = 0.5;
 constexpr double kElongated = 3.0;     // length over width beyond which an object is held near an end
 constexpr double kMinWall = 0.004;     // rims thinner than this are pinched as if this thick
@@ -45,21 +45,40 @@ Eigen::Isometry3d downwardHand(const Eigen::Vector3d& at, const Eigen::Vector3d&
   return handPose(at, approach, closing - closing.dot(approach) * approach);
 }
 
+// Where along an object a top grasp holds it (`offset` along `lean`), which
+// way along it the hand leans from straight down, and by how much.
+struct Hold {
+  double offset;
+  Eigen::Vector3d lean;
+  std::vector<double> pitches;
+};
+
+// Leaning towards the free end, the hand comes from above once that end
+// points down (into a vessel, onto a screw head), not with the wrist below
+// the hand. An elongated object is held near the robot's end first, leaning
+// away from the robot. One whose thicker end is known is held there, its
+// thin end free (a screw's shank, a driver's tip): first straight down,
+// the pads along it at the support, on a thin shank as on a head, the hand
+// upright and level once the thin end points down; then leaning towards the
+// thin end. A short one is held no nearer its end than a quarter of its length.
+std::vector<Hold> holdsOf(const core::ObjectEvidence& object, const Eigen::Vector2d& from, const GraspSettings& s) {
+  Eigen::Vector3d along(std::cos(object.yaw), std::sin(object.yaw), 0.0);
+  const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
+  if (along.dot(away) < 0) along = -along;
+  if (!isElongated(object)) return {{0.0, along, kPitches}};
+  const double length = object.extents.length->value;
+  const double reach = length / 2 - std::min(s.end_margin, length / 4);
+  if (!object.thin_end) return {{-reach, along, kPitches}, {reach, along, kPitches}, {0.0, along, kPitches}};
+  const Eigen::Vector3d thick = along.dot(Eigen::Vector3d(object.thin_end->data())) > 0 ? Eigen::Vector3d(-along) : along;
+  return {{reach, thick, {0.0}}, {-reach, -thick, {0.5, 0.8, 1.1}}, {0.0, -thick, kPitches}};
+}
+
 void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
                   std::vector<Grasp>& grasps) {
-  const double length = object.extents.length->value, width = object.extents.width->value;
-  const double height = object.extents.height->value;
-  Eigen::Vector3d along(std::cos(object.yaw), std::sin(object.yaw), 0.0);
-  const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
-  const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
-  if (along.dot(away) < 0) along = -along;  // the hand leans along the object, away from the robot
-  std::vector<double> offsets{0.0};
-  // Near the robot's end first: leaning away from the robot, that hand points
-  // towards the far end, so with the far end down in a vessel it comes from
-  // above the stick, not with the wrist below the hand.
-  if (isElongated(object)) offsets = {-(length / 2 - s.end_margin), length / 2 - s.end_margin, 0.0};
-  for (double offset : offsets)
-    for (double pitch : kPitches) {
+  const double width = object.extents.width->value, height = object.extents.height->value;
+  const Eigen::Vector3d across(-std::sin(object.yaw), std::cos(object.yaw), 0.0);
+  for (const Hold& hold : holdsOf(object, from, s))
+    for (double pitch : hold.pitches) {
       // The pads' lowest corner is finger_tip along the approach and half a pad
       // across it from the site: on a flat object it goes down to the support
       // (a millimetre into it, where perception put it), so that the pads close
@@ -67,7 +86,7 @@ void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
       const double lowest = s.finger_tip * std::cos(pitch) + s.pad_half_height * std::sin(pitch);
       const double z = std::max(bottom + height - std::min(s.top_depth, height / 2), bottom + lowest - 0.001);
       const Eigen::Vector3d at(object.position[0], object.position[1], z);
-      grasps.push_back(withPregrasp(downwardHand(at + offset * along, along, across, pitch), width, s.approach));
+      grasps.push_back(withPregrasp(downwardHand(at + hold.offset * hold.lean, hold.lean, across, pitch), width, s.approach));
     }
 }
 
