@@ -1,7 +1,7 @@
 <!-- Workshop fixtures, included in <worldbody>: the workbench (its top is
      where the workpiece is fastened and tools are left), a chest with the
-     left drawer and one with the right drawer, the wall-mounted tool cabinet
-     (a hinged door) above the bench, and the three fixed scene cameras. Each
+     left drawer and one with the right drawer, the tool cabinet (a hinged
+     door) on the bench's right end, and the three fixed scene cameras. Each
      region has a site "region_<id>" at the centre of its floor. Articulations
      are springs towards their reference; opening moves the reference. -->
 <mujocoinclude>
@@ -47,16 +47,19 @@
     <site name="region_right_drawer" pos="0.26 0 -0.077" size="0.01"/>
   </body>
 
-  <!-- The tool cabinet above the bench; its door hinges on the right edge. -->
-  <geom name="tool_cabinet_bottom" type="box" size="0.18 0.35 0.01" pos="1.37 0 1.4" rgba="0.55 0.2 0.18 1"/>
-  <geom name="tool_cabinet_top" type="box" size="0.18 0.35 0.01" pos="1.37 0 1.8" rgba="0.55 0.2 0.18 1"/>
-  <geom name="tool_cabinet_back" type="box" size="0.01 0.35 0.2" pos="1.55 0 1.6" rgba="0.55 0.2 0.18 1"/>
-  <geom name="tool_cabinet_side_l" type="box" size="0.18 0.01 0.2" pos="1.37 0.35 1.6" rgba="0.55 0.2 0.18 1"/>
-  <geom name="tool_cabinet_side_r" type="box" size="0.18 0.01 0.2" pos="1.37 -0.35 1.6" rgba="0.55 0.2 0.18 1"/>
-  <site name="region_tool_cabinet" pos="1.37 0 1.41" size="0.01"/>
-  <body name="tool_cabinet_door" pos="1.18 -0.35 1.6">
+  <!-- The tool cabinet, standing on the bench's right end beside the work:
+       low enough for the arm to reach in (its shoulder is at 0.94 m), and
+       seen into through its open door by the front camera. Its door hinges
+       on the right edge and swings out towards the robot. -->
+  <geom name="tool_cabinet_bottom" type="box" size="0.16 0.2 0.01" pos="1.25 -0.58 0.91" rgba="0.55 0.2 0.18 1"/>
+  <geom name="tool_cabinet_top" type="box" size="0.16 0.2 0.01" pos="1.25 -0.58 1.23" rgba="0.55 0.2 0.18 1"/>
+  <geom name="tool_cabinet_back" type="box" size="0.01 0.2 0.15" pos="1.41 -0.58 1.07" rgba="0.55 0.2 0.18 1"/>
+  <geom name="tool_cabinet_side_l" type="box" size="0.16 0.01 0.15" pos="1.25 -0.38 1.07" rgba="0.55 0.2 0.18 1"/>
+  <geom name="tool_cabinet_side_r" type="box" size="0.16 0.01 0.15" pos="1.25 -0.78 1.07" rgba="0.55 0.2 0.18 1"/>
+  <site name="region_tool_cabinet" pos="1.25 -0.58 0.92" size="0.01"/>
+  <body name="tool_cabinet_door" pos="1.08 -0.78 1.07">
     <joint name="tool_cabinet_hinge" type="hinge" axis="0 0 1" range="0 1.75" damping="5" stiffness="30"/>
-    <geom name="tool_cabinet_door_panel" type="box" size="0.01 0.35 0.205" pos="0 0.35 0" rgba="0.6 0.22 0.2 1"/>
-    <geom name="tool_cabinet_knob" type="sphere" size="0.015" pos="-0.025 0.65 0" rgba="0.3 0.3 0.3 1"/>
+    <geom name="tool_cabinet_door_panel" type="box" size="0.01 0.2 0.16" pos="0 0.2 0" rgba="0.6 0.22 0.2 1"/>
+    <geom name="tool_cabinet_knob" type="sphere" size="0.015" pos="-0.025 0.36 0" rgba="0.3 0.3 0.3 1"/>
   </body>
 </mujocoinclude>

@@ -13,8 +13,8 @@ objects:
   at: [0.0, 0.1]
   yaw: 0.0
   size:
-    length: 0.3
-    width: 0.2
+    length: 0.1
+    width: 0.08
     height: 0.04
     hole: 0.0045
   rgba: [0.75, 0.6, 0.4, 1]
@@ -22,7 +22,7 @@ objects:
   category: hammer
   shape: stick
   region: workbench
-  at: [0.0, -0.4]
+  at: [0.0, 0.33]
   yaw: 1.5708
   size:
     length: 0.3
@@ -46,8 +46,8 @@ objects:
   category: power driver
   shape: driver
   region: tool_cabinet
-  at: [0.0, 0.0]
-  yaw: 1.5708
+  at: [-0.1, 0.0]
+  yaw: 0.0
   size:
     length: 0.2
     handle_radius: 0.03

@@ -13,8 +13,8 @@ objects:
   at: [0.0, 0.1]
   yaw: 0.0
   size:
-    length: 0.3
-    width: 0.2
+    length: 0.1
+    width: 0.08
     height: 0.04
     hole: 0.0045
   rgba: [0.75, 0.6, 0.4, 1]

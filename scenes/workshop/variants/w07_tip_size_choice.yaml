@@ -13,8 +13,8 @@ objects:
   at: [0.0, 0.1]
   yaw: 0.0
   size:
-    length: 0.3
-    width: 0.2
+    length: 0.1
+    width: 0.08
     height: 0.04
     hole: 0.0045
   rgba: [0.75, 0.6, 0.4, 1]
@@ -48,8 +48,8 @@ objects:
   category: power driver
   shape: driver
   region: tool_cabinet
-  at: [0.0, -0.1]
-  yaw: 1.5708
+  at: [-0.1, -0.1]
+  yaw: 0.0
   size:
     length: 0.2
     handle_radius: 0.03

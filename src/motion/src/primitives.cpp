@@ -62,9 +62,15 @@ Outcome holding(core::ObjectEvidence& object, Manipulator& manipulator) {
 }
 
 // The end of the held object that points away from the hand, in the
-// object's frame: the far end of an elongated object, the bottom otherwise.
+// object's frame: the thin end of an elongated object whose ends perception
+// told apart, else its far end; the bottom otherwise.
 Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
   const core::ObjectEvidence& held = manipulator.heldEvidence();
+  if (held.thin_end) {  // on the box's long axis, which end of it the views told: a view's yaw may differ from the box's a little
+    const Eigen::Vector3d offset(held.thin_end->data());
+    const double along = std::cos(held.yaw) * offset.x() + std::sin(held.yaw) * offset.y();
+    return Eigen::Vector3d(along >= 0 ? offset.head<2>().norm() : -offset.head<2>().norm(), 0, offset.z());
+  }
   if (isElongated(held)) {
     const double grasp_offset = manipulator.handInObject().translation().x();
     return Eigen::Vector3d((grasp_offset >= 0 ? -1.0 : 1.0) * held.extents.length->value / 2, 0, 0);
@@ -82,7 +88,9 @@ Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
 std::vector<Eigen::Isometry3d> endDownPoses(const Manipulator& manipulator, const std::vector<Eigen::Vector3d>& points,
                                             double heading, double lean) {
   const Eigen::Vector3d end = freeEnd(manipulator);
-  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(end.normalized(), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // Along the axis an elongated object lies on (its free end may lie off its box's centre line).
+  const Eigen::Vector3d along = isElongated(manipulator.heldEvidence()) ? Eigen::Vector3d(end.x(), 0.0, 0.0) : end;
+  const Eigen::Matrix3d down = Eigen::Quaterniond::FromTwoVectors(along.normalized(), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d approach = down * manipulator.handInObject().linear().col(0);
   const Eigen::Vector3d square = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0));
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(lean, square).toRotationMatrix() *
@@ -130,16 +138,21 @@ class Navigate : public Primitive {
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
     Manipulator& m = context.manipulator;
     // Where the hand would be to put something down there: pointing down, or
-    // as it holds what it carries, upright and clear of the top.
-    Eigen::Isometry3d over = Eigen::Isometry3d::Identity();
+    // as it holds what it carries, upright and clear of the top; where that
+    // does not fit (in a cabinet, under its top), reaching in level from the robot's side.
+    const Eigen::Vector3d floor = args.region->floor;
+    const BasePose base = m.basePose();
+    const double heading = headingTo(Eigen::Vector3d(base.x, base.y, 0), floor);
+    Eigen::Isometry3d over = Eigen::Isometry3d::Identity(), level = Eigen::Isometry3d::Identity();
     over.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    double above = context.settings.hover + 0.1;
-    if (!m.held().empty()) {
-      over.linear() = m.heldPoseAtGrasp().linear() * m.handInObject().linear();
-      above += heightOf(m.heldEvidence());
-    }
-    over.translation() = args.region->floor + Eigen::Vector3d(0, 0, above);
-    const auto stand = m.standingPose({over}, 0.0);
+    level.linear() = yawRotation(heading);
+    const double clear = context.settings.hover + 0.1;
+    const double above = clear + (m.held().empty() ? 0.0 : heightOf(m.heldEvidence()));
+    if (!m.held().empty()) over.linear() = m.heldPoseAtGrasp().linear() * m.handInObject().linear();
+    over.translation() = floor + Eigen::Vector3d(0, 0, above);
+    level.translation() = floor + Eigen::Vector3d(0, 0, clear);
+    auto stand = m.standingPose({over}, 0.0);
+    if (!stand) stand = m.standingPose({level}, heading);
     if (!stand) return m.noStandReaches(args.region->id);
     return m.driveBase(*stand);
   }
@@ -338,15 +351,21 @@ class IntoVessel : public Primitive {
     const Eigen::Vector3d above = rim + Eigen::Vector3d(0, 0, context.settings.hover);
     const Eigen::Vector3d floor = rim - Eigen::Vector3d(0, 0, depth - context.settings.stir_above_floor);
     // A stir must reach the floor; an insertion goes as deep as the arm
-    // clears the rim, and at least insert_depth: let go, the end drops to the floor.
-    const Eigen::Vector3d deep_enough = stir_ ? floor : rim - Eigen::Vector3d(0, 0, std::min(depth, context.settings.insert_depth));
+    // clears the rim, and at least insert_depth: let go, the end drops to the
+    // floor. Over a target with no cavity measured, a hole at the middle of its
+    // top (a workpiece's, countersunk), the end stops hole_entry below the top
+    // (above it, if negative) and is let go: pressed on, it would tilt in the hand.
+    const bool into_hole = !stir_ && !vessel.cavity.inner_depth;
+    const double insertion = into_hole ? context.settings.hole_entry : std::min(depth, context.settings.insert_depth);
+    const Eigen::Vector3d deep_enough = stir_ ? floor : rim - Eigen::Vector3d(0, 0, insertion);
+    const Eigen::Vector3d stroke_end = into_hole ? deep_enough : floor;
     // A stir goes all the way down: the stand and the arm's configuration
     // were chosen with the arm's links clear at the floor.
     const Manipulator::Way way = stir_ ? Manipulator::Way::Unchecked : Manipulator::Way::UntilBlocked;
     Eigen::Isometry3d hover, bottom;
     const auto firstStroke = [&](const std::vector<Eigen::Isometry3d>& chosen) {
       hover = chosen.front();
-      bottom = poseAt(hover.linear(), floor - hover.linear() * freeEnd(m));
+      bottom = poseAt(hover.linear(), stroke_end - hover.linear() * freeEnd(m));
       // Planned to the hover, the arm may stand where the way down touches: from another configuration there.
       const Outcome ready = m.readyForStroke(hover, bottom);
       return ready ? m.stroke(bottom, way) : ready;
@@ -385,7 +404,7 @@ class Fasten : public Primitive {
     if (Outcome down = carryEndDown(m, {head + Eigen::Vector3d(0, 0, context.settings.hover), head}, {0.0}, ontoTheHead); !down)
       return down;
     const Eigen::Matrix3d turned =
-        Eigen::AngleAxisd(context.settings.fasten_turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * on.linear();
+        Eigen::AngleAxisd(-context.settings.fasten_turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * on.linear();  // clockwise
     if (Outcome turn = m.stroke(poseAt(turned, head - turned * freeEnd(m))); !turn) return turn;
     return m.stroke(poseAt(turned, head + Eigen::Vector3d(0, 0, context.settings.hover) - turned * freeEnd(m)));
   }
@@ -472,7 +491,7 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
   root.rejectUnknownKeys({"motion", "domains"});
   PrimitiveSettings s;
   core::readSection(root, "motion", {"pour_tilt", "pour_ready_tilt", "pour_clearance", "stir_strokes", "stir_above_floor", "hover",
-                                     "insert_depth", "fasten_turn", "step_attempts"},
+                                     "insert_depth", "hole_entry", "fasten_turn", "step_attempts"},
                     [&](const FieldReader& r) {
                       s.pour_tilt = numberInRange(r, "pour_tilt", 0.5, 3.0);
                       s.pour_ready_tilt = numberInRange(r, "pour_ready_tilt", 0, s.pour_tilt);
@@ -481,6 +500,7 @@ PrimitiveSettings PrimitiveSettings::fromDocument(const core::Json& document, co
                       s.stir_above_floor = numberInRange(r, "stir_above_floor", 0, 0.05);
                       s.hover = numberInRange(r, "hover", 0.01, 0.3);
                       s.insert_depth = numberInRange(r, "insert_depth", 0.005, 0.2);
+                      s.hole_entry = numberInRange(r, "hole_entry", -0.02, 0.02);
                       s.fasten_turn = numberInRange(r, "fasten_turn", 0, 6.3);
                       s.step_attempts = static_cast<int>(numberInRange(r, "step_attempts", 1, 10));
                     });

@@ -109,8 +109,26 @@ class Checker {
         result.detail = id + " is fastened in the hole";
         return result;
       }
-    result.detail = "no screw is fastened in the hole";
+    result.detail = "no screw is fastened in the hole" + wherePartsAre();
     return result;
+  }
+
+  // Each screw's head against each workpiece's hole: off its axis, above its top.
+  std::string wherePartsAre() const {
+    std::string where;
+    for (const auto& screw : world_.variant().objects)
+      for (const auto& workpiece : world_.variant().objects) {
+        if (screw.shape != "screw" || workpiece.shape != "workpiece") continue;
+        const mjtNum head_local[3] = {0, 0, screw.size.at("length")}, hole_local[3] = {0, 0, workpiece.size.at("height")};
+        mjtNum head[3], hole[3];
+        ObjectFrames::point(world_, screw.id, head_local, head);
+        ObjectFrames::point(world_, workpiece.id, hole_local, hole);
+        char line[160];
+        std::snprintf(line, sizeof line, "%s %s's head is %.1f mm off %s's hole, %.1f mm above its top", where.empty() ? ":" : ";",
+                      screw.id.c_str(), 1000 * planar(head, hole), workpiece.id.c_str(), 1000 * (head[2] - hole[2]));
+        where += line;
+      }
+    return where;
   }
 
   const SimWorld& world_;

@@ -15,6 +15,7 @@ using core::FieldReader;
 using core::Json;
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kCountersink = 0.008;  // a workpiece's hole widens by this much each side at the top, over as much depth
 
 // The size parameters each shape needs (and the optional ones with defaults).
 const std::map<std::string, std::vector<std::string>>& shapeParameters() {
@@ -77,8 +78,11 @@ class ShapeWriter {
   inline static const std::string kGroup = " group=\"" + std::to_string(kObjectGeomGroup) + "\"";
 
   void box(double hx, double hy, double hz, double x, double y, double z, double yaw = 0) {
+    tilted(hx, hy, hz, x, y, z, "0 0 " + fmt(yaw));
+  }
+  void tilted(double hx, double hy, double hz, double x, double y, double z, const std::string& euler) {
     text_ += "<geom name=\"" + name() + "\" type=\"box\" size=\"" + vec({hx, hy, hz}) + "\" pos=\"" + vec({x, y, z}) +
-             "\" euler=\"0 0 " + fmt(yaw) + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
+             "\" euler=\"" + euler + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
   }
   void cylinder(double radius, double half_height, double x, double y, double z, const std::string& euler = "0 0 0") {
     round("cylinder", radius, half_height, x, y, z, euler);
@@ -152,14 +156,33 @@ class ShapeWriter {
     cylinder(head, head_height / 2, 0, 0, length - head_height / 2);
   }
 
-  // A block with a square hole through its top (the marked fastening target).
+  // A block with a square hole through its top (the marked fastening
+  // target), countersunk: four faces at 45 degrees lead a shank that comes
+  // down off the hole's centre by up to kCountersink into it.
   void workpiece() {
     const double length = s("length"), width = s("width"), height = s("height"), hole = s("hole");
-    const double side_x = (length - hole) / 4, side_y = (width - hole) / 4;
-    box(side_x, width / 2, height / 2, -(hole / 2 + side_x), 0, height / 2);
-    box(side_x, width / 2, height / 2, hole / 2 + side_x, 0, height / 2);
-    box(hole / 2, side_y, height / 2, 0, -(hole / 2 + side_y), height / 2);
-    box(hole / 2, side_y, height / 2, 0, hole / 2 + side_y, height / 2);
+    const double sink = kCountersink;
+    around(hole, 0, height - sink);
+    around(hole + 2 * sink, height - sink, height);
+    // Each face a slab whose inner side runs from the hole's edge `sink` below
+    // the top out to `sink` beyond it at the top; the slabs overlap in the corners.
+    const double half_thickness = sink / (2 * std::sqrt(2.0)), half_slope = sink / std::sqrt(2.0);
+    const double across = hole / 2 + sink, out = hole / 2 + sink / 2 + half_thickness / std::sqrt(2.0);
+    const double z = height - sink / 2 - half_thickness / std::sqrt(2.0);
+    for (double side : {-1.0, 1.0}) {
+      tilted(half_thickness, across, half_slope, side * out, 0, z, "0 " + fmt(side * kPi / 4) + " 0");
+      tilted(across, half_thickness, half_slope, 0, side * out, z, fmt(-side * kPi / 4) + " 0 0");
+    }
+  }
+
+  // Four boxes round a square opening `side` wide through the object's footprint, from z0 to z1.
+  void around(double side, double z0, double z1) {
+    const double length = s("length"), width = s("width"), half_z = (z1 - z0) / 2, z = (z0 + z1) / 2;
+    const double side_x = (length - side) / 4, side_y = (width - side) / 4;
+    for (double sign : {-1.0, 1.0}) {
+      box(side_x, width / 2, half_z, sign * (side / 2 + side_x), 0, z);
+      box(side / 2, side_y, half_z, 0, sign * (side / 2 + side_y), z);
+    }
   }
 
   const ObjectSpec& object_;
