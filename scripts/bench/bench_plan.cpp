@@ -8,6 +8,9 @@
 // that moved without the hand.
 // `--variant NAME --seed N`: the seed jitters the scene and seeds the depth
 // noise, the detector and the motions (OMPL and the standing-pose sampler).
+// `--trial OUTPUT/trial.json` (with the trial's variant and seed) executes
+// that trial's plan on its observed graph instead, closer looks and all,
+// without perceiving again.
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -59,16 +62,17 @@ class DisturbanceLog {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string variant;
+  std::string variant, trial;
   unsigned seed = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--variant") variant = argv[i + 1];
     else if (flag == "--seed") seed = static_cast<unsigned>(std::stoul(argv[i + 1]));
+    else if (flag == "--trial") trial = argv[i + 1];
     else variant.clear(), i = argc;
   }
   if (variant.empty() || argc % 2 == 0) {
-    std::fprintf(stderr, "usage: bench_plan --variant NAME [--seed N]\n");
+    std::fprintf(stderr, "usage: bench_plan --variant NAME [--seed N] [--trial OUTPUT/trial.json]\n");
     return 2;
   }
   const std::string domain = test::domainOf(variant);
@@ -76,7 +80,8 @@ int main(int argc, char** argv) {
   sim::SimWorld world(GRAB_TAMP_SCENES_DIR, domain, variant, seed);
   sim::ProcessModel process(world, sim::ProcessSettings::load(GRAB_TAMP_SCENES_DIR "/process.yaml"));
   std::printf("%s/%s, seed %u: ", domain.c_str(), variant.c_str(), seed);
-  const test::GroundedPlan grounded = test::groundAndPlan(world, domain, seed);
+  const test::GroundedPlan grounded =
+      trial.empty() ? test::groundAndPlan(world, domain, seed) : test::recordedPlan(world, trial);
   if (grounded.plan.empty()) {
     std::printf("%s\n", grounded.failure.c_str());
     return 1;

@@ -69,6 +69,28 @@ inline GroundedPlan groundAndPlan(sim::SimWorld& world, const std::string& domai
   }
 }
 
+// A trial's plan on the observed graph it was made from (its trial.json),
+// in a world of its variant and seed with the regions open as the trial
+// left them before planning: its execution again, without its perception.
+inline GroundedPlan recordedPlan(sim::SimWorld& world, const std::string& trial_json) {
+  const core::Json trial = core::loadDocument(trial_json);
+  GroundedPlan result;
+  result.scene.graph = core::graphFromJson(trial.at("observed_graph"), trial_json + ": observed_graph");
+  for (const auto& object : result.scene.graph.objects()) result.scene.belief.objects[object.id] = object;
+  std::string plan_text;
+  for (const auto& step : trial.at("plan")) plan_text += step.get<std::string>() + "\n";
+  result.plan = planning::parsePlan(plan_text, trial_json + ": plan");
+  const auto closed = trial.value("regions_closed", std::vector<std::string>{});
+  for (const std::string region : trial.at("regions_inspected"))
+    if (std::find(closed.begin(), closed.end(), region) == closed.end()) {
+      world.openRegion(region);
+      result.inspected.push_back(region);
+    }
+  result.scene.belief.regions = regionsOf(world);
+  if (result.plan.empty()) result.failure = trial_json + " holds no plan";
+  return result;
+}
+
 // The plan's steps on the simulator, each reported to `on_step` with its
 // outcome; stops at the first that fails. The motions are seeded by `seed`.
 class PlanExecution {
