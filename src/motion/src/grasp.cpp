@@ -76,9 +76,9 @@ std::vector<Hold> holdsOf(const core::ObjectEvidence& object, const Eigen::Vecto
 void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
                   std::vector<Grasp>& grasps) {
   const double width = object.extents.width->value, height = object.extents.height->value;
-  const Eigen::Vector3d across(-std::sin(object.yaw), std::cos(object.yaw), 0.0);
   for (const Hold& hold : holdsOf(object, from, s))
     for (double pitch : hold.pitches) {
+      const Eigen::Vector3d across(-hold.lean.y(), hold.lean.x(), 0.0);
       // The pads' lowest corner is finger_tip along the approach and half a pad
       // across it from the site: on a flat object it goes down to the support
       // (a millimetre into it, where perception put it), so that the pads close
