@@ -12,7 +12,7 @@ motion:
   stir_above_floor: 0.004 # a stroke stops this close to the floor perception measured
   hover: 0.05             # a free end waits this far above a rim before it goes in
   insert_depth: 0.03      # an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
-  hole_entry: -0.003      # over a hole (a target with no cavity: a workpiece's countersunk hole) the end is let go this far below the top (negative: above)
+  hole_entry: -0.003      # over a hole (a target with no opening: a workpiece's countersunk hole) the end is let go this far below the top (negative: above)
   fasten_turn: 1.5        # radians the wrist turns a tool on a screw head
   step_attempts: 3        # runs of a step whose motion failed (IK, planning, collision) before it put anything down
 
@@ -23,6 +23,7 @@ domains:
     pour: {primitive: pour, object: 0, target: 2}            # (pour ?s ?x ?v ?ls ?lv)
     stir: {primitive: stir, object: 0, target: 1}            # (stir ?u ?v ?lu ?lv)
     insert-utensil: {primitive: insert, object: 0, target: 1}
+    take-out: {primitive: place, object: 0, region: 2}       # (take-out ?v ?from ?to)
     serve: {primitive: place, object: 0, region: 3}          # (serve ?v ?p ?from ?place)
   living_room:
     navigate: {primitive: navigate, region: 1}               # (navigate ?from ?to)

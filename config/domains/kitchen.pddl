@@ -5,7 +5,9 @@
 ; The robot reaches every open region from the counter;
 ; the motion layer chooses where the base stands. Each action grasps what
 ; it uses and puts sources and stirrers back where they were; an object in
-; a closed region is out of reach.
+; a closed region is out of reach. The arm pours, stirs and inserts over a
+; dish on a worktop alone (the counter, a place at the table): one on a shelf
+; or in a drawer is taken out first.
 ; BuildSymbolicProblem replaces the task's roles by the objects of phi*;
 ; the verified relations (insertable_in, reaches_bottom) are facts here.
 (define (domain kitchen)
@@ -22,6 +24,7 @@
     (openable ?l - location)
     (provides ?s - source ?x - substance)     ; static: what a source pours
     (place-of ?p - person ?l - surface)       ; static: where each person sits
+    (worktop ?l - surface)                    ; static: where the arm works over a dish
     (insertable_in ?u - utensil ?d - dish)    ; static: verified functional relations
     (reaches_bottom ?u - utensil ?d - dish)
     (contains ?d - dish ?x - substance)
@@ -43,21 +46,26 @@
   (:action pour
     :parameters (?s - source ?x - substance ?v - dish ?ls ?lv - location)
     :precondition (and (provides ?s ?x) (not (delivered ?v))
-                       (at ?s ?ls) (open ?ls) (at ?v ?lv) (open ?lv))
+                       (at ?s ?ls) (open ?ls) (at ?v ?lv) (worktop ?lv))
     :effect (and (contains ?v ?x) (not (stirred ?v))))
 
   ; Stirring mixes what is in the dish now; a later pour undoes it.
   (:action stir
     :parameters (?u - utensil ?v - dish ?lu ?lv - location)
     :precondition (and (insertable_in ?u ?v) (reaches_bottom ?u ?v) (not (delivered ?v))
-                       (at ?u ?lu) (open ?lu) (at ?v ?lv) (open ?lv))
+                       (at ?u ?lu) (open ?lu) (at ?v ?lv) (worktop ?lv))
     :effect (stirred ?v))
 
   ; The utensil stays in the dish and travels with it.
   (:action insert-utensil
     :parameters (?u - utensil ?v - dish ?lu ?lv - location)
-    :precondition (and (insertable_in ?u ?v) (at ?u ?lu) (open ?lu) (at ?v ?lv) (open ?lv))
+    :precondition (and (insertable_in ?u ?v) (at ?u ?lu) (open ?lu) (at ?v ?lv) (worktop ?lv))
     :effect (and (utensil_in ?u ?v) (not (at ?u ?lu))))
+
+  (:action take-out
+    :parameters (?v - dish ?from - storage ?to - surface)
+    :precondition (and (at ?v ?from) (open ?from) (worktop ?to) (not (delivered ?v)))
+    :effect (and (at ?v ?to) (not (at ?v ?from))))
 
   (:action serve
     :parameters (?v - dish ?p - person ?from - location ?place - surface)

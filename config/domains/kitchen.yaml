@@ -34,6 +34,9 @@ initial_facts:
   - (open place_2)
   - (place-of person_1 place_1)
   - (place-of person_2 place_2)
+  - (worktop countertop)      # where the arm works over a dish: the counter (its region id) and the table's places
+  - (worktop place_1)
+  - (worktop place_2)
 label_facts:                  # ?object is the object with that label
   coffee jar: ["(provides ?object coffee)"]
   pitcher: ["(provides ?object water)"]

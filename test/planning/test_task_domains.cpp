@@ -123,6 +123,30 @@ TEST_F(Kitchen, AnObjectInAClosedRegionIsReachedByOpeningIt) {
   EXPECT_EQ(toString(outcome.plan.front()), "(open-region c1)");
 }
 
+TEST_F(Kitchen, ADishInACabinetIsTakenOutToTheWorktopBeforeAnythingIsPouredIntoIt) {
+  const auto cup = std::find_if(phi.begin(), phi.end(), [](const auto& pair) { return pair.first == "coffee_cup#1"; });
+  ASSERT_NE(cup, phi.end());
+  Json document = graphToJson(task.graph);
+  for (auto& object : document.at("objects"))
+    if (object.at("id") == cup->second) object["region"] = "C1";
+  const ObservedGraph graph = graphFromJson(document, "cup in c1");
+  const SymbolicProblem problem = buildSymbolicProblem(task.domain, task.binding, graph, task.spec, phi, "cup-in-c1");
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  ASSERT_EQ(outcome.status, SearchStatus::Solved);
+  const auto plan = withOriginalNames(outcome.plan, problem);
+  const auto isStep = [&](const std::string& action) {
+    return [&, action](const PlanStep& step) { return step.action == action && step.args[action == "pour" ? 2 : 0] == cup->second; };
+  };
+  const auto take_out = std::find_if(plan.begin(), plan.end(), isStep("take-out"));
+  const auto first_pour = std::find_if(plan.begin(), plan.end(), isStep("pour"));
+  ASSERT_NE(take_out, plan.end()) << formatPlan(outcome.plan);
+  ASSERT_NE(first_pour, plan.end());
+  EXPECT_LT(take_out - plan.begin(), first_pour - plan.begin());
+  EXPECT_EQ(take_out->args[1], "C1");
+  EXPECT_EQ(take_out->args[2], "countertop");
+  EXPECT_EQ(outcome.plan.size(), 16U) << "open C1, take the cup out, then the 14 steps";
+}
+
 TEST_F(Kitchen, AGoalNoObjectCanProvideIsAPlanningFailureWithItsReason) {
   TaskSpec spec = task.spec;
   spec.constants.push_back("milk");
