@@ -352,10 +352,10 @@ class IntoVessel : public Primitive {
     const Eigen::Vector3d floor = rim - Eigen::Vector3d(0, 0, depth - context.settings.stir_above_floor);
     // A stir must reach the floor; an insertion goes as deep as the arm
     // clears the rim, and at least insert_depth: let go, the end drops to the
-    // floor. Over a target with no cavity measured, a hole at the middle of its
+    // floor. Over a target with no opening measured, a hole at the middle of its
     // top (a workpiece's, countersunk), the end stops hole_entry below the top
     // (above it, if negative) and is let go: pressed on, it would tilt in the hand.
-    const bool into_hole = !stir_ && !vessel.cavity.inner_depth;
+    const bool into_hole = !stir_ && !vessel.cavity.opening;
     const double insertion = into_hole ? context.settings.hole_entry : std::min(depth, context.settings.insert_depth);
     const Eigen::Vector3d deep_enough = stir_ ? floor : rim - Eigen::Vector3d(0, 0, insertion);
     const Eigen::Vector3d stroke_end = into_hole ? deep_enough : floor;

@@ -58,7 +58,7 @@ struct PrimitiveSettings {
   double stir_above_floor = 0.004;  // the stirrer's end comes this close to the inner floor
   double hover = 0.05;            // a free end waits this far above a rim before it goes in
   double insert_depth = 0.03;     // an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
-  double hole_entry = -0.003;     // over a hole (a target with no cavity), the end is let go this far below its top (negative: above)
+  double hole_entry = -0.003;     // over a hole (a target with no opening), the end is let go this far below its top (negative: above)
   double fasten_turn = 1.5;       // radians the wrist turns a tool's tip on the screw head
   int step_attempts = 3;          // runs of a step whose motion failed (IK, planning, collision) before it put anything down; see execute()
   std::map<std::string, std::map<std::string, ActionBinding>> domains;  // domain -> action -> binding
