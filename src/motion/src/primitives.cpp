@@ -66,7 +66,7 @@ Outcome holding(core::ObjectEvidence& object, Manipulator& manipulator) {
 // told apart, else its far end; the bottom otherwise.
 Eigen::Vector3d freeEnd(const Manipulator& manipulator) {
   const core::ObjectEvidence& held = manipulator.heldEvidence();
-  if (held.thin_end) {  // on the box's long axis, which end of it the views told: a view's yaw may differ from the box's a little
+  if (held.thin_end && isElongated(held)) {  // on the box's long axis, which end of it the views told: a view's yaw may differ from the box's a little
     const Eigen::Vector3d offset(held.thin_end->data());
     const double along = std::cos(held.yaw) * offset.x() + std::sin(held.yaw) * offset.y();
     return Eigen::Vector3d(along >= 0 ? offset.head<2>().norm() : -offset.head<2>().norm(), 0, offset.z());
