@@ -168,6 +168,17 @@ std::map<std::string, int> readTypeReadings(const FieldReader& tip) {
   return readings;
 }
 
+// An optional [x, y, z]; `problem` is reported when it is anything else.
+std::optional<std::array<double, 3>> readPoint(const FieldReader& reader, const std::string& key, const std::string& problem) {
+  const Json& point = reader.array(key, false);
+  if (point.empty()) return std::nullopt;
+  if (point.size() != 3 || !std::all_of(point.begin(), point.end(), [](const Json& v) { return v.is_number(); })) {
+    reader.diagnostics().add(childPath(reader.path(), key), problem);
+    return std::nullopt;
+  }
+  return std::array<double, 3>{point[0].get<double>(), point[1].get<double>(), point[2].get<double>()};
+}
+
 ObjectEvidence readEvidence(const FieldReader& reader) {
   ObjectEvidence evidence;
   reader.rejectUnknownKeys({"id", "label", "score", "region", "views", "position", "yaw", "extents", "cavity",
@@ -180,14 +191,7 @@ ObjectEvidence readEvidence(const FieldReader& reader) {
   }
   evidence.region = reader.optionalString("region", "");
   evidence.views = reader.stringList("views", false);
-  const Json& position = reader.array("position", false);
-  if (!position.empty()) {
-    if (position.size() != 3 || !std::all_of(position.begin(), position.end(), [](const Json& v) { return v.is_number(); })) {
-      reader.diagnostics().add(childPath(reader.path(), "position"), "expected [x, y, z] in metres");
-    } else {
-      for (size_t i = 0; i < 3; ++i) evidence.position[i] = position[i].get<double>();
-    }
-  }
+  if (const auto position = readPoint(reader, "position", "expected [x, y, z] in metres")) evidence.position = *position;
   evidence.yaw = reader.optionalNumber("yaw", 0.0);
   readGroup(reader, "extents", {"length", "width", "height"}, [&](const FieldReader& group) {
     evidence.extents = {readSize(group, "length"), readSize(group, "width"), readSize(group, "height")};
@@ -209,13 +213,7 @@ ObjectEvidence readEvidence(const FieldReader& reader) {
   });
   evidence.grasp_width = readSize(reader, "grasp_width");
   evidence.nominal_size = readSize(reader, "nominal_size");
-  const Json& thin_end = reader.array("thin_end", false);
-  if (!thin_end.empty()) {
-    if (thin_end.size() != 3 || !std::all_of(thin_end.begin(), thin_end.end(), [](const Json& v) { return v.is_number(); }))
-      reader.diagnostics().add(childPath(reader.path(), "thin_end"), "expected [x, y, z] in metres from the centre");
-    else
-      evidence.thin_end = {thin_end[0].get<double>(), thin_end[1].get<double>(), thin_end[2].get<double>()};
-  }
+  evidence.thin_end = readPoint(reader, "thin_end", "expected [x, y, z] in metres from the centre");
   return evidence;
 }
 

@@ -160,8 +160,7 @@ class ShapeWriter {
   // target), countersunk: four faces at 45 degrees lead a shank that comes
   // down off the hole's centre by up to kCountersink into it.
   void workpiece() {
-    const double length = s("length"), width = s("width"), height = s("height"), hole = s("hole");
-    const double sink = kCountersink;
+    const double height = s("height"), hole = s("hole"), sink = kCountersink;
     around(hole, 0, height - sink);
     around(hole + 2 * sink, height - sink, height);
     // Each face a slab whose inner side runs from the hole's edge `sink` below
