@@ -3,7 +3,7 @@
        Algorithm 1 once, the trial record in OUTPUT/trial.json and, by
        default, a rosbag of it. roslaunch exits with the coordinator. -->
   <arg name="domain" default="kitchen" doc="kitchen, living_room or workshop"/>
-  <arg name="variant" default="k01_counter_and_d1" doc="a file stem in scenes/DOMAIN/variants/"/>
+  <arg name="variant" default="k01_counter_and_d1" doc="a file stem in scenes/DOMAIN/variants/, or a variant file's path (.yaml)"/>
   <arg name="seed" default="0" doc="scene jitter, depth and detection noise, motion sampling"/>
   <arg name="goal_text" default="Prepare and serve a coffee and a soup for each of two people." doc="the language goal"/>
   <arg name="fm_backend" default="offline" doc="offline (authored specs) or openai"/>
@@ -27,6 +27,7 @@
   <arg name="rviz" default="false" doc="watch the trial in rviz (config/rviz/grab_tamp.rviz)"/>
   <arg name="nodes_required" default="false" doc="true: roslaunch stops when any node dies; false: the coordinator ends the trial as ERROR, naming the node that died and its last log line"/>
   <arg name="call_timeout" default="60.0" doc="wall seconds any service call may take"/>
+  <arg name="replan_budget" default="2" doc="plans made again, each without a step that failed for its geometry (no stand, IK or path), from where the steps done left the world"/>
   <arg name="exit_with_coordinator" default="true" doc="false: the other nodes stay up after the trial (rostest)"/>
 
   <include file="$(find grab_tamp)/launch/sim_bridge.launch">
@@ -76,6 +77,7 @@
     <rosparam command="load" file="$(find grab_tamp)/config/look.yaml" ns="look"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="call_timeout" value="$(arg call_timeout)"/>
+    <param name="replan_budget" value="$(arg replan_budget)"/>
     <param if="$(arg record)" name="await_subscribers" value="1"/>  <!-- the recorder -->
   </node>
 

@@ -132,6 +132,7 @@ add_dependencies(test_motion_executor_node sim_bridge_node perception_node obser
 add_rostest_gtest(test_trial ros/trial_infeasible.test ros/test_trial.cpp)
 # The feasible Kitchen trial twice (Python): both succeed, and the records agree (lockstep).
 add_rostest(ros/trial_repeat.test DEPENDENCIES test_trial)
+add_rostest(ros/trial_replan.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_planning_failure.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_seats.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_perception_killed.test DEPENDENCIES test_trial)

@@ -2,7 +2,7 @@
 // the other nodes' services and actions, for one trial:
 //
 //   PROPOSE_SPEC -> OBSERVE -> VERIFY_AND_GROUND
-//                -> ((REOBSERVE | INSPECT_NEXT_REGION) -> VERIFY_AND_GROUND)* -> PLAN -> EXECUTE -> DONE
+//                -> ((REOBSERVE | INSPECT_NEXT_REGION) -> VERIFY_AND_GROUND)* -> (PLAN -> EXECUTE)+ -> DONE
 //
 // REOBSERVE is the closer look (closer_look.h): when the grounding is
 // incomplete for evidence that is unknown, or a role is short of candidates
@@ -11,9 +11,18 @@
 // through it, and the grounding runs again. Each look, and what it
 // resolved, goes into the trial record under "views".
 //
+// A step that fails for its geometry (no stand, no IK, no path) and leaves
+// the task's state as it was is excluded, and PLAN runs again from where the
+// steps done so far left the world, up to ~replan_budget times. An object
+// no motion reached is left out of the graph the grounding sees, and
+// VERIFY_AND_GROUND runs again (inspecting further regions if it must) for
+// a phi* without it that keeps the roles of the objects steps done used.
+// Each replan, and what it avoided, is in the record under "replans".
+//
 // Terminal outcomes: SUCCESS, GROUNDING_FAILURE (no complete grounding once
 // every region is inspected, with the reason), PLANNING_FAILURE (a grounding
-// but no plan), EXECUTION_FAILURE (the failing step and why), ERROR (which
+// but no plan), EXECUTION_FAILURE (the failing step and why, every failed
+// attempt when the trial replanned), ERROR (which
 // node, why), and PLANNED when ~until is plan: the trial stops with its plan
 // committed but not executed (PGC and NC need no execution). Before PLAN,
 // the regions opened only to look into, holding no object of phi*, are
@@ -29,7 +38,7 @@
 // binary), ~inspection_order (fm | fixed), ~until (execute | plan),
 // ~reobserve (bool), ~look/{budget, min_distance, max_distance,
 // focal_pixels, target_pixels, view_pixels, unmeasured_size, stick_elongation}, ~look_view (perception's view of the head camera),
-// ~output_dir, ~call_timeout and ~execution_timeout (wall seconds),
+// ~replan_budget, ~output_dir, ~call_timeout and ~execution_timeout (wall seconds),
 // ~await_subscribers (how many listeners of ~state, a recorder, to wait for
 // before starting).
 #include <actionlib/client/simple_action_client.h>
@@ -57,10 +66,13 @@
 #include <future>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "conversions.h"
 #include "grab_tamp/coordinator/closer_look.h"
+#include "grab_tamp/core/text.h"
 #include "grounding_markers.h"
 #include "markers.h"
 #include "node_pid.h"
@@ -103,6 +115,7 @@ struct Settings {
   coordinator::LookSettings look;
   std::string look_view = "head_camera";
   double call_timeout = 60.0, execution_timeout = 1800.0;
+  int replan_budget = 2;  // plans made again after a step failed for its geometry
   int await_subscribers = 0;  // on ~state before the trial starts: a recorder that must see it all
 };
 
@@ -228,12 +241,13 @@ class Coordinator {
   State verifyAndGround() {
     Ground::Request request;
     request.spec = spec_;
-    request.graph = graph_;
+    request.graph = withoutObjects(graph_, avoided_objects_);
     request.level = settings_.level;
     const auto response = call<Ground>("/grounding/ground", request, Repeatable::Yes);
     if (!response.success) throw NodeError("grounding: " + response.message);
     grounding_ = response.result;
     checks_ = grounding_.semantic_checks + grounding_.unary_checks + grounding_.binary_checks + grounding_.set_level_checks;
+    if (grounding_.sufficient && !failed_steps_.empty()) return groundedAgain();
     publish(State::VerifyAndGround, grounding_.sufficient ? "functionally sufficient" : grounding_.reason);
     const std::vector<coordinator::RoleState> roles = roleStates();
     if (!looks_.empty() && !views_.back().contains("checks_after"))
@@ -246,7 +260,8 @@ class Coordinator {
         return State::Reobserve;
       }
     if (nextRegion().empty()) {
-      finish("GROUNDING_FAILURE", grounding_.reason);
+      if (failed_steps_.empty()) finish("GROUNDING_FAILURE", grounding_.reason);
+      else finish("EXECUTION_FAILURE", failedAttemptsText() + "; no phi* does without " + avoidedText() + ": " + grounding_.reason);
       return State::Done;
     }
     return State::InspectNextRegion;
@@ -409,15 +424,23 @@ class Coordinator {
     request.grounding = grounding_.grounding;
     request.graph = graph_;
     request.output_dir = settings_.output_dir;
+    request.done = done_;
+    for (const auto& failed : failed_steps_) request.excluded.push_back(failed.step);
     const auto response = call<PlanTask>("/astar_planner/plan", request, Repeatable::Yes);
     if (!response.success) throw NodeError("astar_planner: " + response.message);
-    record_["planning"] = {{"status", response.status}, {"expanded", response.expanded}, {"seconds", response.planning_time}};
+    const Json planning = {{"status", response.status}, {"expanded", response.expanded}, {"seconds", response.planning_time}};
     publish(State::Plan, response.solved ? std::to_string(response.plan.steps.size()) + " steps" : response.reason);
+    if (failed_steps_.empty()) record_["planning"] = planning;
+    else replans_.back()["planning"] = planning;
     if (!response.solved) {
-      finish("PLANNING_FAILURE", response.failure_kind + ": " + response.reason);
+      if (failed_steps_.empty()) finish("PLANNING_FAILURE", response.failure_kind + ": " + response.reason);
+      else if (avoid(objectsOfFailedSteps())) return State::VerifyAndGround;
+      else finish("EXECUTION_FAILURE", failedAttemptsText() + "; then no plan avoided them: " + response.reason);
       return State::Done;
     }
     plan_ = response.plan;
+    if (first_plan_.steps.empty()) first_plan_ = plan_;
+    else replans_.back()["plan"] = planJson(plan_);
     plan_pub_.publish(plan_);
     if (settings_.until == "plan") {
       finish("PLANNED", "");
@@ -427,18 +450,20 @@ class Coordinator {
   }
 
   // An open door or drawer takes the arm's workspace; one that holds no
-  // object of phi* is closed again, and the graph knows it.
+  // object of phi* is closed again, and the graph knows it. One a step
+  // done went to stays as that step left it.
   void closeRegionsNotNeeded() {
     UpdateGraph::Request update;
     for (const auto& region : inspected_) {
-      if (holdsGroundedObject(region)) continue;
+      if (holdsGroundedObject(region) || !isOpen(region) || usedByStepDone(region)) continue;
       CloseRegion::Request request;
       request.region = region;
       const auto closed = call<CloseRegion>("/sim_bridge/close_region", request);
       if (!closed.success) throw NodeError("sim_bridge: cannot close " + region + ": " + closed.message);
       update.closed_regions.push_back(region);
     }
-    record_["regions_closed"] = update.closed_regions;
+    if (!record_.contains("regions_closed")) record_["regions_closed"] = Json::array();
+    for (const auto& region : update.closed_regions) record_["regions_closed"].push_back(region);
     if (update.closed_regions.empty()) return;
     updateGraph(update);
   }
@@ -450,6 +475,15 @@ class Coordinator {
     if (!updated.success) throw NodeError("observed_graph: " + updated.message);
     graph_ = updated.graph;
     return updated;
+  }
+
+  bool isOpen(const std::string& region) const {
+    return std::any_of(graph_.regions.begin(), graph_.regions.end(), [&](const Region& r) { return r.id == region && r.open; });
+  }
+
+  bool usedByStepDone(const std::string& name) const {
+    return std::any_of(done_.begin(), done_.end(),
+                       [&](const PlanStep& step) { return std::count(step.args.begin(), step.args.end(), name) > 0; });
   }
 
   bool holdsGroundedObject(const std::string& region) const {
@@ -464,39 +498,154 @@ class Coordinator {
     if (!serverUpWithin(client, settings_.call_timeout)) throw NodeError("motion_executor: its action is not up");
     ExecutePlanGoal goal;
     goal.plan = plan_;
+    goal.resume = !done_.empty() || !failed_steps_.empty();
+    const int steps_before = static_cast<int>(step_records_.size());  // run under earlier plans, the failed ones too
     client.sendGoal(goal, ExecuteClient::SimpleDoneCallback(), ExecuteClient::SimpleActiveCallback(),
-                    [this](const ExecutePlanFeedbackConstPtr& feedback) {
+                    [this, steps_before](const ExecutePlanFeedbackConstPtr& feedback) {
                       executing_step_ = static_cast<int>(feedback->step);
-                      publish(State::Execute, "step " + std::to_string(feedback->step + 1) + " (" + feedback->action + "): " + feedback->phase);
+                      publish(State::Execute, "step " + std::to_string(steps_before + feedback->step + 1) + " (" + feedback->action +
+                                                  "): " + feedback->phase);
                     });
     if (!finishedWithin(client, settings_.execution_timeout, "the plan's execution")) {
       client.cancelGoal();
       throw NodeError("motion_executor: the plan did not finish within " + std::to_string(settings_.execution_timeout) + " s");
     }
     const auto result = client.getResult();
-    record_["recoveries"] = result->recoveries;
-    recordSteps(result->steps);
+    for (const auto& recovery : result->recoveries) recoveries_.push_back(recovery);
+    record_["recoveries"] = recoveries_;
+    recordSteps(result->steps, steps_before);
+    const int failed = result->success ? static_cast<int>(plan_.steps.size()) : std::clamp<int>(result->failed_step, 0, plan_.steps.size() - 1);
+    rememberStepsDone(failed);
+    if (!result->success) {
+      failed_steps_.push_back({steps_before + failed + 1, plan_.steps[failed], result->reason, result->unreachable_object});
+      if (result->replannable && static_cast<int>(replans_.size()) < settings_.replan_budget) return replan();
+    }
     record_["goals_in_simulator"] = goalsInSimulator();
     if (result->success) finish("SUCCESS", "");
-    else
-      finish("EXECUTION_FAILURE", "step " + std::to_string(result->failed_step + 1) + " (" +
-                                      plan_.steps.at(std::min<size_t>(result->failed_step, plan_.steps.size() - 1)).action + "): " + result->reason);
+    else finish("EXECUTION_FAILURE", failedAttemptsText() + (result->replannable ? "; the replanning budget is spent" : ""));
     return State::Done;
   }
 
-  // Each step's attempts and times, and where EXECUTE's wall time went.
-  void recordSteps(const std::vector<StepRecord>& steps) {
-    Json records = Json::array();
-    double sim = 0, wall = 0, moving = 0;
-    for (const auto& step : steps) {
-      records.push_back({{"step", step.step + 1}, {"action", step.action}, {"success", static_cast<bool>(step.success)},
-                         {"attempts", step.attempts}, {"sim_seconds", step.sim_seconds}, {"wall_seconds", step.wall_seconds},
-                         {"motion_wall_seconds", step.motion_wall_seconds}});
-      sim += step.sim_seconds;
-      wall += step.wall_seconds;
-      moving += step.motion_wall_seconds;
+  // The plan's first `count` steps, carried out, and the roles their objects had.
+  void rememberStepsDone(int count) {
+    for (auto step = plan_.steps.begin(); step != plan_.steps.begin() + count; ++step) {
+      done_.push_back(*step);
+      for (const auto& arg : step->args)
+        if (const std::string role = roleIn(grounding_, arg); !role.empty()) roles_used_.emplace(arg, role);
     }
-    record_["steps"] = records;
+  }
+
+  // The failed step is excluded and the task planned again from where the
+  // steps done left the world; an object the robot could not reach is
+  // replaced in phi* first, when another object can take its role.
+  State replan() {
+    const FailedStep& failed = failed_steps_.back();
+    replans_.push_back({{"after_step", failed.number}, {"excluded", atomText(failed.step.action, failed.step.args)},
+                        {"reason", failed.reason}, {"steps_done", done_.size()}});
+    publish(State::Execute, "replan " + std::to_string(replans_.size()) + " of " + std::to_string(settings_.replan_budget) +
+                                ": without " + atomText(failed.step.action, failed.step.args));
+    if (!failed.unreachable_object.empty() && avoid({failed.unreachable_object})) return State::VerifyAndGround;
+    return State::Plan;
+  }
+
+  // Grounds again, from PLAN on, without `objects`: those of phi* that no
+  // step done has used and that are not avoided yet. False when none is left.
+  bool avoid(const std::vector<std::string>& objects) {
+    std::vector<std::string> avoided;
+    for (const auto& object : objects)
+      if (!roleIn(grounding_, object).empty() && !roles_used_.count(object) && avoided_objects_.insert(object).second)
+        avoided.push_back(object);
+    if (avoided.empty()) return false;
+    if (!first_grounding_) first_grounding_ = grounding_;
+    replans_.back()["ground_without"] = avoided;
+    return true;
+  }
+
+  // The objects of the failed steps: the one each could not reach, or all it was for.
+  std::vector<std::string> objectsOfFailedSteps() const {
+    std::vector<std::string> objects;
+    for (const auto& failed : failed_steps_) {
+      if (!failed.unreachable_object.empty()) objects.push_back(failed.unreachable_object);
+      else objects.insert(objects.end(), failed.step.args.begin(), failed.step.args.end());
+    }
+    return objects;
+  }
+
+  // A new phi* after a failed step: it must keep the roles of the objects
+  // the steps done have used, for the plan goes on from them.
+  State groundedAgain() {
+    for (const auto& [object, role] : roles_used_)
+      if (roleIn(grounding_, object) != role) {
+        finish("EXECUTION_FAILURE", failedAttemptsText() + "; the only phi* without " + avoidedText() + " gives " + object +
+                                        ", which a step done used as " + role + ", another role");
+        return State::Done;
+      }
+    replans_.back()["phi_star"] = groundingJson(grounding_);
+    publish(State::VerifyAndGround, "functionally sufficient without " + avoidedText());
+    return State::Plan;
+  }
+
+  std::string avoidedText() const { return core::joined({avoided_objects_.begin(), avoided_objects_.end()}); }
+
+  static std::string roleIn(const GroundingResult& grounding, const std::string& object) {
+    for (const auto& assignment : grounding.grounding)
+      if (assignment.object_id == object) return assignment.role_instance;
+    return "";
+  }
+
+  static ObservedGraph withoutObjects(ObservedGraph graph, const std::set<std::string>& objects) {
+    const auto avoided = [&](const std::string& id) { return objects.count(id) > 0; };
+    graph.objects.erase(std::remove_if(graph.objects.begin(), graph.objects.end(),
+                                       [&](const ObjectEvidence& object) { return avoided(object.id); }),
+                        graph.objects.end());
+    graph.relations.erase(std::remove_if(graph.relations.begin(), graph.relations.end(),
+                                         [&](const ObservedRelation& relation) { return avoided(relation.subject) || avoided(relation.object); }),
+                          graph.relations.end());
+    for (auto& region : graph.regions) region.contains.erase(std::remove_if(region.contains.begin(), region.contains.end(), avoided), region.contains.end());
+    return graph;
+  }
+
+  static Json groundingJson(const GroundingResult& grounding) {
+    Json assignments = Json::array();
+    for (const auto& assignment : grounding.grounding)
+      assignments.push_back({{"role", assignment.role_instance}, {"object", assignment.object_id}});
+    return assignments;
+  }
+
+  struct FailedStep {
+    int number;  // in the order the trial ran its steps, from 1
+    PlanStep step;
+    std::string reason, unreachable_object;
+  };
+
+  // "step 3 (take-out mug_1 C1 countertop): IK failure: ...; step 3 (...): ..."
+  std::string failedAttemptsText() const {
+    std::vector<std::string> attempts;
+    for (const auto& failed : failed_steps_)
+      attempts.push_back("step " + std::to_string(failed.number) + " " + atomText(failed.step.action, failed.step.args) + ": " + failed.reason);
+    return core::joined(attempts, "; ");
+  }
+
+  static Json planJson(const Plan& plan) {
+    Json steps = Json::array();
+    for (const auto& step : plan.steps) steps.push_back(atomText(step.action, step.args));
+    return steps;
+  }
+
+  // Each step's attempts and times, numbered in the order the trial ran
+  // them (`steps_before` ran under earlier plans), and where EXECUTE's wall time went.
+  void recordSteps(const std::vector<StepRecord>& steps, int steps_before) {
+    for (const auto& step : steps)
+      step_records_.push_back({{"step", steps_before + step.step + 1}, {"action", step.action}, {"success", static_cast<bool>(step.success)},
+                               {"attempts", step.attempts}, {"sim_seconds", step.sim_seconds}, {"wall_seconds", step.wall_seconds},
+                               {"motion_wall_seconds", step.motion_wall_seconds}});
+    double sim = 0, wall = 0, moving = 0;
+    for (const auto& step : step_records_) {
+      sim += step["sim_seconds"].get<double>();
+      wall += step["wall_seconds"].get<double>();
+      moving += step["motion_wall_seconds"].get<double>();
+    }
+    record_["steps"] = step_records_;
     record_["execution_seconds"] = {{"simulated", sim}, {"wall", wall}, {"wall_simulator_moving", moving},
                                     {"wall_choosing_motions", wall - moving}};
   }
@@ -663,16 +812,14 @@ class Coordinator {
   }
 
   std::string publishResult() {
-    Json grounding = Json::array();
-    for (const auto& assignment : grounding_.grounding) grounding.push_back({{"role", assignment.role_instance}, {"object", assignment.object_id}});
-    Json plan = Json::array();
-    for (const auto& step : plan_.steps) plan.push_back(atomText(step.action, step.args));
+    const Json grounding = groundingJson(first_grounding_ ? *first_grounding_ : grounding_);
+    const Json plan = planJson(first_plan_);
     Json goals = Json::array();
     for (const auto& goal : spec_.goals) goals.push_back(atomText(goal.predicate, goal.args));
     Json record = {{"outcome", record_.value("outcome", "ERROR")}, {"reason", record_.value("reason", "")},
                    {"domain", settings_.domain}, {"verification_level", settings_.level},
                    {"inspection_order", settings_.inspection_order}, {"phi_star", grounding},
-                   {"plan", plan}, {"plan_goals", plan_.steps.empty() ? Json::array() : goals},
+                   {"plan", plan}, {"plan_goals", first_plan_.steps.empty() ? Json::array() : goals}, {"replans", replans_},
                    {"regions_inspected", inspected_}, {"reobserve", settings_.reobserve}, {"views", views_},
                    {"checks", checks_},
                    {"observed_graph", Json::parse(core::graphToJson(nodes::fromMsg(graph_)).dump())}};
@@ -706,7 +853,14 @@ class Coordinator {
   ObservedGraph graph_;
   uint32_t graph_updates_ = 0;
   GroundingResult grounding_;
-  Plan plan_;
+  std::optional<GroundingResult> first_grounding_;  // when the trial grounded again after a failed step
+  Plan first_plan_, plan_;                // the plan phi* led to; the one being executed
+  std::vector<PlanStep> done_;            // the steps carried out, under every plan
+  std::vector<FailedStep> failed_steps_;  // each excluded when the task was planned again
+  std::set<std::string> avoided_objects_;  // left out of grounding since steps that were for them failed
+  std::map<std::string, std::string> roles_used_;  // object -> the role instance a step done used it as
+  Json replans_ = Json::array(), step_records_ = Json::array();
+  std::vector<std::string> recoveries_;
   std::vector<std::string> inspected_;
   std::vector<coordinator::Look> looks_;  // the closer looks taken, in order
   Json views_ = Json::array();            // and their records
@@ -740,6 +894,11 @@ int main(int argc, char** argv) {
   settings.call_timeout = private_nh.param("call_timeout", settings.call_timeout);
   settings.execution_timeout = private_nh.param("execution_timeout", settings.execution_timeout);
   settings.await_subscribers = private_nh.param("await_subscribers", settings.await_subscribers);
+  settings.replan_budget = private_nh.param("replan_budget", settings.replan_budget);
+  if (settings.replan_budget < 0) {
+    ROS_FATAL("coordinator: ~replan_budget must be >= 0 (plans made again after a failed step)");
+    return 2;
+  }
   if (settings.level != "semantic" && settings.level != "unary" && settings.level != "binary") {
     ROS_FATAL("coordinator: ~verification_level: '%s' is not semantic, unary or binary", settings.level.c_str());
     return 2;

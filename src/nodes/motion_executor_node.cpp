@@ -6,7 +6,8 @@
 // and gripper actions; feedback names the step, its action and the phase.
 // The result names the failing step and why (IK failure, planning timeout,
 // collision, grasp lost, precondition not met); a preempted goal stops at
-// once. The actionlib server ~look (grab_tamp/Look) takes a closer look
+// once; a failed step that another plan may avoid is marked replannable,
+// and a goal may resume the robot where the last one left it. The actionlib server ~look (grab_tamp/Look) takes a closer look
 // with the head camera: it drives the base to a stand near a point and
 // aims the head at it. Parameters: ~scenes_dir, ~domain, ~variant, ~seed (the scene the
 // collision world is built from), ~motion_config, ~primitives_config,
@@ -24,6 +25,9 @@
 #include <grab_tamp/GripperAction.h>
 #include <grab_tamp/InspectRegion.h>
 #include <grab_tamp/LookAction.h>
+
+#include <memory>
+#include <optional>
 
 #include "conversions.h"
 #include "grab_tamp/core/text.h"
@@ -200,7 +204,7 @@ class MotionExecutor {
       : nh_(nh), settings_(std::move(settings)),
         scene_domain_(sim::SceneDomain::load(settings_.scenes_dir, settings_.domain)),
         scene_(sim::composeScene(settings_.scenes_dir, scene_domain_,
-                                 sim::Variant::load(settings_.scenes_dir + "/" + settings_.domain + "/variants/" + settings_.variant + ".yaml",
+                                 sim::Variant::load(sim::variantPath(settings_.scenes_dir, settings_.domain, settings_.variant),
                                                     scene_domain_),
                                  settings_.seed)),
         motion_(motion::MotionSettings::load(settings_.motion_config)),
@@ -223,8 +227,10 @@ class MotionExecutor {
     try {
       if (!controller_.connect(kConnectSeconds))
         return fail(result, 0, "error: the sim bridge's actions (" + settings_.sim_bridge + ") are not up");
-      motion::Manipulator manipulator(scene_.model.get(), motion_, controller_, static_cast<unsigned>(settings_.seed));
-      motion::ActionExecutor executor(manipulator, belief(), primitives_, settings_.domain);
+      if (!goal.resume || !session_) startSession();
+      else session_->executor->learn(belief());
+      motion::Manipulator& manipulator = *session_->manipulator;
+      motion::ActionExecutor& executor = *session_->executor;
       motion::Looker(scene_.model.get(), motion_, manipulator, controller_).faceAhead();  // as the last look left it, in the arm's way
       ExecutePlanFeedback feedback;
       manipulator.onPhase([&](const std::string& phase) {
@@ -248,7 +254,11 @@ class MotionExecutor {
                                             static_cast<int>(executor.recoveries().size() - recovered) + 1));
         ROS_INFO("motion_executor: step %d took %.1f s simulated, %.1f s of wall time (%.1f s of it the simulator moving)", step + 1,
                  result.steps.back().sim_seconds, result.steps.back().wall_seconds, result.steps.back().motion_wall_seconds);
-        if (!outcome) return fail(result, step, std::string(motion::toString(outcome.failure)) + ": " + outcome.detail);
+        if (!outcome) {
+          result.replannable = outcome.anotherPoseMayDo() && executor.lastStepChangedNothing();
+          if (result.replannable) result.unreachable_object = outcome.unreachable_object;
+          return fail(result, step, std::string(motion::toString(outcome.failure)) + ": " + outcome.detail);
+        }
       }
       result.success = true;
       server_.setSucceeded(result);
@@ -259,6 +269,21 @@ class MotionExecutor {
     } catch (const std::exception& error) {  // MotionError, core::InputError: a node or a file at fault
       fail(result, step, std::string("error: ") + error.what());
     }
+  }
+
+  // A plan's robot: what it holds and what it knows of the objects it moved,
+  // kept for the goals that resume it (a plan made again after a failed step).
+  struct Session {
+    std::unique_ptr<motion::Manipulator> manipulator;
+    std::unique_ptr<motion::ActionExecutor> executor;
+  };
+
+  void startSession() {
+    session_.reset();
+    Session session;
+    session.manipulator = std::make_unique<motion::Manipulator>(scene_.model.get(), motion_, controller_, static_cast<unsigned>(settings_.seed));
+    session.executor = std::make_unique<motion::ActionExecutor>(*session.manipulator, belief(), primitives_, settings_.domain);
+    session_ = std::move(session);
   }
 
   void look(const LookGoal& goal) {
@@ -342,6 +367,7 @@ class MotionExecutor {
   LookServer look_server_;
   BridgeController controller_;
   ros::ServiceClient graph_;
+  std::optional<Session> session_;
 };
 
 }  // namespace

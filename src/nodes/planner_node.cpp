@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "conversions.h"
+#include "grab_tamp/core/text.h"
 #include "grab_tamp/planning/planner.h"
 
 namespace {
@@ -26,11 +27,14 @@ class PlannerNode {
       const planning::Domain domain = planning::loadDomain(binding.domain_path);
       const core::TaskSpec spec = nodes::fromMsg(request.spec, predicates_);
       const core::ObservedGraph graph = nodes::fromMsg(request.graph);
-      const std::string name = domain.name + "-step" + std::to_string(graph.step());
+      const std::string replan = request.excluded.empty() ? "" : "-replan" + std::to_string(request.excluded.size());
+      const std::string name = domain.name + "-step" + std::to_string(graph.step()) + replan;
       const planning::SymbolicProblem problem =
           planning::buildSymbolicProblem(domain, binding, graph, spec, nodes::fromMsg(request.grounding), name);
-      if (!request.output_dir.empty()) response.problem_path = write(request.output_dir + "/" + name + ".pddl", problem.text);
-      const planning::PlanOutcome outcome = planning::solve(domain, problem.problem, settings_);
+      if (!request.output_dir.empty())
+        response.problem_path = write(request.output_dir + "/" + name + ".pddl", replanHeader(request) + problem.text);
+      const planning::Problem from_now = planning::progressed(domain, problem.problem, pddlSteps(request.done));
+      const planning::PlanOutcome outcome = planning::solve(domain, from_now, settings_, pddlSteps(request.excluded));
       fill(outcome, problem, response);
       if (outcome.status == planning::SearchStatus::Solved && !request.output_dir.empty())
         write(request.output_dir + "/" + name + ".plan", planning::formatPlan(outcome.plan));
@@ -52,6 +56,25 @@ class PlannerNode {
     const bool is_file = domain.find('/') != std::string::npos ||
                          (domain.size() > extension.size() && domain.compare(domain.size() - extension.size(), extension.size(), extension) == 0);
     return is_file ? domain : domains_dir_ + "/" + domain + extension;
+  }
+
+  // PDDL names are lower case; the request speaks the observed graph's ids.
+  static std::vector<planning::PlanStep> pddlSteps(const std::vector<PlanStep>& steps) {
+    std::vector<planning::PlanStep> named;
+    for (const auto& step : steps) {
+      named.push_back({core::lowerCase(step.action), {}});
+      for (const auto& arg : step.args) named.back().args.push_back(core::lowerCase(arg));
+    }
+    return named;
+  }
+
+  // A replan's problem file: which steps its plan follows and which it avoids.
+  static std::string replanHeader(const PlanTask::Request& request) {
+    std::string header;
+    for (const auto& step : request.done) header += "; done: " + planning::toString(planning::PlanStep{step.action, step.args}) + "\n";
+    for (const auto& step : request.excluded)
+      header += "; excluded: " + planning::toString(planning::PlanStep{step.action, step.args}) + "\n";
+    return header;
   }
 
   static std::string write(const std::string& path, const std::string& text) {

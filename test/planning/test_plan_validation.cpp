@@ -2,6 +2,7 @@
 // first step that fails; PlanningFailureReason explains unsolvable problems.
 #include <gtest/gtest.h>
 
+#include "classic_problems.h"
 #include "planning_support.h"
 
 namespace grab_tamp::test {
@@ -137,6 +138,47 @@ TEST(PlanningFailure, AnAchieverThatLeadsBackIntoTheChainIsNotFollowed) {
   EXPECT_NE(outcome.reason->text.find("(at crate dock) is not in the initial state and every action that could make it "
                                       "true depends on it"),
             std::string::npos)
+      << outcome.reason->text;
+}
+
+// Replanning after a motion failure: from where the done steps left the
+// world, without the action that failed.
+class GripperReplan : public ::testing::Test {
+ protected:
+  Domain domain = loadDomain(pddlPath("gripper-domain"));
+  Problem problem = parseProblem(gripperProblem(2), "gripper-2.pddl", domain);
+  PlannerSettings settings = settingsFor(SearchAlgorithm::AStar, "lmcut");
+};
+
+TEST_F(GripperReplan, PlansFromTheStateTheDoneStepsLeave) {
+  const Problem after = progressed(domain, problem, parsePlan("(pick ball1 rooma left) (move rooma roomb)", "done"));
+  const PlanOutcome outcome = solve(domain, after, settings);
+  ASSERT_EQ(outcome.status, SearchStatus::Solved);
+  // ball1 is carried to room b already: drop it, fetch ball2 (move, pick, move, drop).
+  EXPECT_EQ(outcome.plan.size(), 5u) << formatPlan(outcome.plan);
+  EXPECT_TRUE(validatePlan(domain, after, outcome.plan).valid);
+}
+
+TEST_F(GripperReplan, ADoneStepThatDoesNotApplyIsNamed) {
+  EXPECT_EQ(inputErrorOf([&] { progressed(domain, problem, parsePlan("(move rooma roomb) (pick ball1 rooma left)", "done")); }),
+            "gripper-2.pddl: done step 2 (pick ball1 rooma left): its precondition (at-robby rooma) does not hold");
+}
+
+TEST_F(GripperReplan, AvoidsAnExcludedActionAtNoMoreCostWhenAnotherWayExists) {
+  const auto excluded = parsePlan("(pick ball1 rooma left)", "excluded");
+  const PlanOutcome outcome = solve(domain, problem, settings, excluded);
+  ASSERT_EQ(outcome.status, SearchStatus::Solved);
+  EXPECT_EQ(outcome.plan.size(), 5u) << formatPlan(outcome.plan);  // the right hand takes ball1
+  for (const auto& step : outcome.plan) EXPECT_NE(toString(step), "(pick ball1 rooma left)");
+}
+
+TEST_F(GripperReplan, ProvesUnsolvableWhenEveryWayIsExcludedAndSaysSo) {
+  const auto excluded = parsePlan("(pick ball1 rooma left) (pick ball1 rooma right)", "excluded");
+  const PlanOutcome outcome = solve(domain, problem, settings, excluded);
+  EXPECT_EQ(outcome.status, SearchStatus::Unsolvable);
+  ASSERT_TRUE(outcome.reason);
+  EXPECT_EQ(outcome.reason->text.rfind("No plan avoids the actions that failed in the world: (pick ball1 rooma left) "
+                                       "(pick ball1 rooma right).\n", 0), 0u)
       << outcome.reason->text;
 }
 

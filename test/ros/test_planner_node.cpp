@@ -9,6 +9,7 @@
 
 #include "conversions.h"
 #include "service_call.h"
+#include "grab_tamp/core/text.h"
 #include "grab_tamp/planning/planner.h"
 
 namespace {
@@ -41,6 +42,11 @@ PlanTask::Request groundedRequest(const std::string& domain, const std::string& 
     request.grounding.push_back(assignment);
   }
   return request;
+}
+
+std::vector<std::string> lowered(std::vector<std::string> names) {
+  for (auto& name : names) name = core::lowerCase(name);
+  return names;
 }
 
 PlanTask::Response call(PlanTask::Request request) {
@@ -91,6 +97,36 @@ TEST(PlannerNode, AnObjectThatIsNowhereIsAPlanningFailureWithItsReason) {
   EXPECT_NE(response.reason.find("- (fastened screw_phillips_4 workpiece_1): (fasten driver_phillips_2"), std::string::npos)
       << response.reason;
   EXPECT_NE(response.reason.find("Missing: (at screw_phillips_4 "), std::string::npos) << response.reason;
+}
+
+// After a step failed in the world: the rest of the task, from where the
+// steps done left it, without the failed step.
+TEST(PlannerNode, PlansAgainFromTheStepsDoneWithoutTheStepThatFailed) {
+  PlanTask::Request request = groundedRequest("kitchen", "kitchen_after_d1");
+  const PlanTask::Response first = call(request);
+  ASSERT_TRUE(first.success && first.solved) << first.message << first.reason;
+  request.done.assign(first.plan.steps.begin(), first.plan.steps.begin() + 2);
+  const PlanStep failed = first.plan.steps[2];
+  request.excluded.push_back(failed);
+  request.output_dir = ::testing::TempDir();
+  const PlanTask::Response again = call(request);
+  ASSERT_TRUE(again.success) << again.message;
+  ASSERT_TRUE(again.solved) << again.reason;
+  for (const auto& step : again.plan.steps)
+    EXPECT_FALSE(step.action == failed.action && step.args == failed.args) << "the failed step is planned again";
+  EXPECT_GE(again.plan.steps.size(), first.plan.steps.size() - 2);
+  // The plan goes on from the steps done: the two of them, then it, solve the task from the start.
+  const planning::Domain domain = planning::loadDomain(config("domains/kitchen.pddl"));
+  const planning::Problem problem = planning::loadProblem(again.problem_path, domain);
+  std::vector<PlanStep> steps = request.done;
+  steps.insert(steps.end(), again.plan.steps.begin(), again.plan.steps.end());
+  std::vector<planning::PlanStep> whole;
+  for (const auto& step : steps) whole.push_back(planning::PlanStep{core::lowerCase(step.action), lowered(step.args)});
+  const planning::PlanValidation validation = planning::validatePlan(domain, problem, whole);
+  EXPECT_TRUE(validation.valid) << validation.message;
+  std::ifstream written(again.problem_path);
+  const std::string text((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("; excluded: (" + failed.action), std::string::npos) << "the problem file says what the plan avoids";
 }
 
 TEST(PlannerNode, MalformedRequestsGetAClearMessageAndTheNodeKeepsServing) {

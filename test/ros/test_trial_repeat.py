@@ -6,11 +6,10 @@ times: the world steps only while the robot moves (lockstep), so neither
 perception, nor the plan, nor any motion depends on how fast the nodes ran."""
 import json
 import os
-import signal
-import subprocess
 import unittest
 
 import rostest
+import trial_runner
 
 OUTPUT = "/tmp/grab_tamp_test_trial_repeat"
 MASTER_PORT = 11398
@@ -22,20 +21,8 @@ WALL_CLOCK_FIELDS = {"wall_seconds", "stage_seconds", "motion_wall_seconds", "wa
 
 def run_trial(name):
     """One whole trial on its own master; its record."""
-    output = os.path.join(OUTPUT, name)
-    os.makedirs(output, exist_ok=True)
-    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % MASTER_PORT)
-    command = ["roslaunch", "-p", str(MASTER_PORT), "grab_tamp", "trial.launch", "variant:=k01_counter_and_d1", "seed:=0",
-               "record:=false", "output_dir:=" + output]
-    with open(os.path.join(output, "trial.log"), "w") as log:
-        process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-        try:
-            process.wait(timeout=TRIAL_WALL_SECONDS)
-        except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            raise AssertionError("%s did not end within %d s (see %s/trial.log)" % (name, TRIAL_WALL_SECONDS, output))
-    with open(os.path.join(output, "trial.json")) as record:
-        return json.load(record)
+    return trial_runner.run_trial(os.path.join(OUTPUT, name), MASTER_PORT, TRIAL_WALL_SECONDS,
+                                  "variant:=k01_counter_and_d1", "seed:=0")
 
 
 def differences(a, b, path=""):

@@ -1,5 +1,8 @@
 #include "grab_tamp/core/text.h"
 
+#include <algorithm>
+#include <cctype>
+
 namespace grab_tamp::core {
 
 std::string joined(const std::vector<std::string>& items, const std::string& separator) {
@@ -10,6 +13,11 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
   for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string lowerCase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
   return text;
 }
 

@@ -575,6 +575,12 @@ BasePose Manipulator::basePose() {
 
 Outcome Manipulator::pick(const core::ObjectEvidence& object) {
   if (!held_.empty()) return failed(Failure::PreconditionNotMet, "the hand already holds " + held_);
+  Outcome outcome = reachAndGrasp(object);
+  if (outcome.anotherPoseMayDo() && held_.empty()) outcome.unreachable_object = object.id;
+  return outcome;
+}
+
+Outcome Manipulator::reachAndGrasp(const core::ObjectEvidence& object) {
   if (!object.extents.length || !object.extents.height)
     return failed(Failure::PreconditionNotMet, "the extents of " + object.id + " are unknown: no grasp can be chosen");
   sync();

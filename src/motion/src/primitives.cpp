@@ -13,6 +13,7 @@ namespace grab_tamp::motion {
 namespace {
 
 using core::FieldReader;
+using core::lowerCase;
 using core::numberInRange;
 
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
@@ -28,11 +29,6 @@ constexpr double kThinnestBottom = 0.005;  // metres between a vessel's base and
 constexpr double kFloorStddevs = 2.0;      // a vessel's floor lies at most this many stddevs below its measured depth
 
 Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
-
-std::string lowerCase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text;
-}
 
 Eigen::Vector3d centreOf(const core::ObjectEvidence& object) {
   return {object.position[0], object.position[1], object.position[2]};
@@ -535,6 +531,7 @@ ActionExecutor::ActionExecutor(Manipulator& manipulator, Belief belief, const Pr
 }
 
 Outcome ActionExecutor::execute(const std::string& action, const std::vector<std::string>& args) {
+  last_step_changed_nothing_ = true;
   const auto found = actions_.find(lowerCase(action));
   if (found == actions_.end()) return failed(Failure::PreconditionNotMet, "no primitive executes action '" + action + "'");
   const ActionBinding& binding = found->second.first;
@@ -564,7 +561,16 @@ Outcome ActionExecutor::execute(const std::string& action, const std::vector<std
   resolved.target = resolve(binding.target, object, "object", " is not in the belief");
   resolved.region = resolve(binding.region, region, "location", " is neither a region nor a perceived support");
   if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
-  return runRecovering(*found->second.second, resolved);
+  const std::string held = manipulator_.held();
+  const int put_downs = manipulator_.putDowns();
+  const Outcome outcome = runRecovering(*found->second.second, resolved);
+  last_step_changed_nothing_ = manipulator_.held() == held && manipulator_.putDowns() == put_downs;
+  return outcome;
+}
+
+void ActionExecutor::learn(const Belief& newer) {
+  for (const auto& [id, object] : newer.objects) belief_.objects.emplace(id, object);
+  belief_.regions = newer.regions;
 }
 
 // Once the hand put down the step's object, part of the step is done where

@@ -1,7 +1,6 @@
 #include "grab_tamp/planning/plan.h"
 
 #include <map>
-#include <set>
 
 #include "grab_tamp/core/input_error.h"
 #include "grab_tamp/planning/sexpr.h"
@@ -14,7 +13,7 @@ class PlanSimulator {
  public:
   PlanSimulator(const Domain& domain, const Problem& problem) : domain_(domain) {
     for (const auto& object : allObjects(domain, problem)) types_[object.name] = object.type;
-    for (const auto& atom : problem.init) state_.insert(toString(atom));
+    for (const auto& atom : problem.init) state_.emplace(toString(atom), atom);
   }
 
   // Applies `step`; returns "" or why it cannot be applied.
@@ -38,7 +37,10 @@ class PlanSimulator {
       if (!holds(ground)) return "its precondition " + toString(ground) + " does not hold";
     }
     for (const auto& literal : action->del) state_.erase(toString(substitute(literal, binding)));
-    for (const auto& literal : action->add) state_.insert(toString(substitute(literal, binding)));
+    for (const auto& literal : action->add) {
+      const Literal atom = substitute(literal, binding);
+      state_.emplace(toString(atom), atom);
+    }
     return "";
   }
 
@@ -49,10 +51,16 @@ class PlanSimulator {
     return (state_.count(toString(positive)) > 0) != literal.negated;
   }
 
+  std::vector<Literal> atoms() const {
+    std::vector<Literal> atoms;
+    for (const auto& [text, atom] : state_) atoms.push_back(atom);
+    return atoms;
+  }
+
  private:
   const Domain& domain_;
   std::map<std::string, std::string> types_;
-  std::set<std::string> state_;
+  std::map<std::string, Literal> state_;  // the true atoms by their text
 };
 
 }  // namespace
@@ -118,6 +126,16 @@ PlanValidation validatePlan(const Domain& domain, const Problem& problem, const 
   if (!validation.message.empty()) validation.message += " does not hold";
   validation.valid = validation.message.empty();
   return validation;
+}
+
+Problem progressed(const Domain& domain, const Problem& problem, const std::vector<PlanStep>& done) {
+  PlanSimulator simulator(domain, problem);
+  for (size_t i = 0; i < done.size(); ++i)
+    if (const std::string failure = simulator.apply(done[i]); !failure.empty())
+      throw core::InputError({problem.source + ": done step " + std::to_string(i + 1) + " " + toString(done[i]) + ": " + failure});
+  Problem after = problem;
+  after.init = simulator.atoms();
+  return after;
 }
 
 }  // namespace grab_tamp::planning

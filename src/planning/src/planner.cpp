@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "grab_tamp/planning/grounder.h"
@@ -51,7 +52,26 @@ std::string PlannerSettings::problem() const {
   return "";
 }
 
-PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSettings& settings) {
+namespace {
+
+void removeOperators(Task& task, const std::vector<PlanStep>& excluded) {
+  std::set<std::string> names;
+  for (const auto& step : excluded) names.insert(toString(step));
+  task.operators.erase(std::remove_if(task.operators.begin(), task.operators.end(),
+                                      [&](const Operator& op) { return names.count(op.name) > 0; }),
+                       task.operators.end());
+}
+
+std::string excludedText(const std::vector<PlanStep>& excluded) {
+  std::string text = "No plan avoids the actions that failed in the world:";
+  for (const auto& step : excluded) text += " " + toString(step);
+  return text + ".\n";
+}
+
+}  // namespace
+
+PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSettings& settings,
+                  const std::vector<PlanStep>& excluded) {
   if (const std::string why = settings.problem(); !why.empty()) throw std::invalid_argument(why);
   PlanOutcome outcome;
   const Deadline deadline(settings.limits.time_limit);
@@ -66,6 +86,7 @@ PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSet
                                                "; the task was not proven unsolvable.\n"};
     return outcome;
   }
+  removeOperators(*grounded, excluded);
   const Task& task = *grounded;
   outcome.ground_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.facts = task.facts.size();
@@ -76,6 +97,7 @@ PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSet
   outcome.stats = result.stats;
   if (result.status != SearchStatus::Solved) {
     outcome.reason = planningFailureReason(domain, problem, task, result);
+    if (!excluded.empty() && result.status == SearchStatus::Unsolvable) outcome.reason->text = excludedText(excluded) + outcome.reason->text;
     return outcome;
   }
   outcome.plan = planSteps(task, result.plan);

@@ -12,6 +12,7 @@ namespace {
 
 using core::Diagnostics;
 using core::FieldReader;
+using core::lowerCase;
 using core::Json;
 
 std::map<std::string, std::string> readStringMap(const FieldReader& root, const std::string& key, bool required) {
@@ -45,11 +46,6 @@ std::map<std::string, std::vector<std::string>> readListMap(const FieldReader& r
     values[it.key()] = entry.stringList(it.key(), true);
   }
   return values;
-}
-
-std::string lowerCase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
-  return text;
 }
 
 bool isPddlName(const std::string& name) {

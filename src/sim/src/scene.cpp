@@ -286,6 +286,12 @@ std::vector<double> colourOf(const Json& value, const std::string& field, Diagno
 
 }  // namespace
 
+std::string variantPath(const std::string& scenes_dir, const std::string& domain, const std::string& variant) {
+  const std::string extension = ".yaml";
+  const bool is_file = variant.size() > extension.size() && variant.compare(variant.size() - extension.size(), extension.size(), extension) == 0;
+  return is_file ? variant : scenes_dir + "/" + domain + "/variants/" + variant + extension;
+}
+
 Variant Variant::load(const std::string& path, const SceneDomain& domain) {
   return fromDocument(core::loadDocument(path), path, domain);
 }

@@ -37,7 +37,7 @@ SceneDomain domainWithImageSize(const std::string& scenes_dir, const std::string
 SimWorld::SimWorld(const std::string& scenes_dir, const std::string& domain, const std::string& variant, unsigned seed,
                    int width, int height)
     : domain_(domainWithImageSize(scenes_dir, domain, width, height)),
-      variant_(Variant::load(scenes_dir + "/" + domain + "/variants/" + variant + ".yaml", domain_)),
+      variant_(Variant::load(variantPath(scenes_dir, domain, variant), domain_)),
       scene_(composeScene(scenes_dir, domain_, variant_, seed)),
       data_(mj_makeData(scene_.model.get())),
       object_of_geom_(model()->ngeom, -1) {

@@ -22,8 +22,12 @@ enum class Failure { None, IkFailure, PlanningTimeout, Collision, GraspLost, Pre
 const char* toString(Failure failure);
 
 struct Outcome {
+  Outcome() = default;
+  Outcome(Failure failure, std::string detail) : failure(failure), detail(std::move(detail)) {}
+
   Failure failure = Failure::None;
   std::string detail;
+  std::string unreachable_object;  // the object no motion reached where it lies, when that is why it failed
   explicit operator bool() const { return failure == Failure::None; }
   // No reachable or plannable motion to the pose from here, and nothing
   // moved: another candidate pose may do.
@@ -110,6 +114,7 @@ class Manipulator {
   // Straight joint-space motion, checked densely for collisions.
   Outcome moveArmDirect(const Eigen::VectorXd& goal);
   // Stands where it can, grasps by the first reachable candidate, lifts.
+  // Failing to reach it, the outcome names the object as unreachable.
   Outcome pick(const core::ObjectEvidence& object);
   // Lowers the held object so its bottom reaches `bottom`, releases it, retreats.
   Outcome place(const Eigen::Vector3d& bottom);
@@ -158,6 +163,7 @@ class Manipulator {
   void onPhase(std::function<void(const std::string&)> callback) { phase_ = std::move(callback); }
 
  private:
+  Outcome reachAndGrasp(const core::ObjectEvidence& object);
   void sync();
   void phase(const std::string& name) const;
   // A collision-free IK solution, tried from `seed`, the rest posture, then random postures.

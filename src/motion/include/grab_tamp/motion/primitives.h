@@ -102,7 +102,15 @@ class ActionExecutor {
   // another pose may avoid, met before the step put anything down, is
   // recovered from and the step run again, up to step_attempts runs in all.
   Outcome execute(const std::string& action, const std::vector<std::string>& args);
+  // Whether the last step, failed, left what the task planner knows as it
+  // found it: the hand holds what it held, and nothing was put down. A task
+  // plan may then go on from the state before that step.
+  bool lastStepChangedNothing() const { return last_step_changed_nothing_; }
   const Belief& belief() const { return belief_; }
+  // What was learnt since the belief was made (regions inspected, objects
+  // seen): the objects it does not know yet, and every region as it is now.
+  // What it knows of the objects the robot moved stays.
+  void learn(const Belief& newer);
   // Why each step was run again, in order: "attempt 2 of 3 after IK failure: ...".
   const std::vector<std::string>& recoveries() const { return recoveries_; }
 
@@ -114,6 +122,7 @@ class ActionExecutor {
   const PrimitiveSettings& settings_;
   std::map<std::string, std::pair<ActionBinding, std::unique_ptr<Primitive>>> actions_;
   std::vector<std::string> recoveries_;
+  bool last_step_changed_nothing_ = true;
 };
 
 }  // namespace grab_tamp::motion

@@ -30,4 +30,8 @@ struct PlanValidation {
 
 PlanValidation validatePlan(const Domain& domain, const Problem& problem, const std::vector<PlanStep>& plan);
 
+// The problem from where `done` leaves it: its initial state is the state the
+// steps lead to. Throws core::InputError naming the first step that does not apply.
+Problem progressed(const Domain& domain, const Problem& problem, const std::vector<PlanStep>& done);
+
 }  // namespace grab_tamp::planning

@@ -38,6 +38,9 @@ struct PlanOutcome {
 
 // Throws std::invalid_argument for unusable settings, and std::logic_error if
 // a found plan fails validation (a planner defect, never a user error).
-PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSettings& settings);
+// `excluded` are ground actions the plan must not use: ones that failed in
+// the world, when the coordinator plans again.
+PlanOutcome solve(const Domain& domain, const Problem& problem, const PlannerSettings& settings,
+                  const std::vector<PlanStep>& excluded = {});
 
 }  // namespace grab_tamp::planning

@@ -77,6 +77,10 @@ struct Variant {
   static Variant fromDocument(const core::Json& document, const std::string& path, const SceneDomain& domain);
 };
 
+// A variant's file: `variant` is a path when it names a .yaml file, else the
+// stem of one in scenes_dir/domain/variants.
+std::string variantPath(const std::string& scenes_dir, const std::string& domain, const std::string& variant);
+
 // The variants of a domain, sorted by id.
 std::vector<std::string> variantPaths(const std::string& scenes_dir, const std::string& domain);
 
