@@ -1,6 +1,7 @@
 #include "grab_tamp/planning/plan.h"
 
 #include <map>
+#include <set>
 
 #include "grab_tamp/core/input_error.h"
 #include "grab_tamp/planning/sexpr.h"
@@ -133,8 +134,15 @@ Problem progressed(const Domain& domain, const Problem& problem, const std::vect
   for (size_t i = 0; i < done.size(); ++i)
     if (const std::string failure = simulator.apply(done[i]); !failure.empty())
       throw core::InputError({problem.source + ": done step " + std::to_string(i + 1) + " " + toString(done[i]) + ": " + failure});
+  // The atoms still true in their order, then those the steps added: the
+  // grounder, and so the search's tie-breaking, see the problem as before.
   Problem after = problem;
-  after.init = simulator.atoms();
+  after.init.clear();
+  std::set<std::string> kept;
+  for (const auto& atom : problem.init)
+    if (simulator.holds(atom) && kept.insert(toString(atom)).second) after.init.push_back(atom);
+  for (const auto& atom : simulator.atoms())
+    if (!kept.count(toString(atom))) after.init.push_back(atom);
   return after;
 }
 
