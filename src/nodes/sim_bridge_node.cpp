@@ -11,7 +11,7 @@
 // moves the robot (a trajectory, the gripper), so what a trial does to the
 // world does not depend on how long the other nodes think. The clock goes on
 // meanwhile, in wall time, with the state republished, as a robot standing
-// still would: ROS timeouts and tf lookups work as ever. Services ~reset, ~inspect_region (open and render),
+// still would: ROS timeouts and tf lookups work as ever. Services ~reset, ~inspect_region (open),
 // ~close_region, ~world_state (qpos, for the motion executor's collision
 // world) and ~goal_status (evaluation only); actions ~arm, ~base and ~head
 // (joint trajectories) and ~gripper. Parameters: ~scenes_dir, ~domain,
@@ -426,14 +426,6 @@ class SimBridge {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
       world_->openRegion(request.region);
-      for (size_t i = 0; i < world_->domain().cameras.size(); ++i) {  // the scene's cameras come first in cameras_
-        const std::string& camera = cameras_[i];
-        const auto view = sensedView(i);
-        const std::string frame = camera + "_optical_frame";
-        response.rgb.push_back(rgbMsg(view, now(), frame));
-        response.depth.push_back(depthMsg(view, now(), frame));
-        response.camera_info.push_back(cameraInfo(view.intrinsics, now(), frame));
-      }
       response.success = true;
     } catch (const sim::SimError& error) {
       response.message = error.what();

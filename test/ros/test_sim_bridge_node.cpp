@@ -112,14 +112,11 @@ TEST(SimBridge, CameraFramesAreOnTf) {
   EXPECT_LT(zz, -0.3);
 }
 
-TEST(SimBridge, InspectingARegionOpensItAndReturnsFreshViews) {
+TEST(SimBridge, InspectingARegionOpensIt) {
   InspectRegion::Request request;
   request.region = "D2";
   InspectRegion::Response response = test::callService<InspectRegion>("/sim_bridge/inspect_region", request);
   ASSERT_TRUE(response.success) << response.message;
-  EXPECT_EQ(response.rgb.size(), 3U);
-  EXPECT_EQ(response.depth.size(), 3U);
-  EXPECT_EQ(response.camera_info.size(), 3U);
   request.region = "D7";
   response = test::callService<InspectRegion>("/sim_bridge/inspect_region", request);
   EXPECT_FALSE(response.success);
