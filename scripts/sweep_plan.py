@@ -166,19 +166,20 @@ def run_one(job):
     return {"domain": domain, "variant": variant, "seed": seed, "feasible": variant_file.get("feasible", True),
             "outcome": record.get("outcome", "") if record else "NO_RECORD", "counts": counts, "why": why,
             "regions_inspected": len(record.get("regions_inspected", [])) if record else 0,
-            "checks": record.get("checks", 0) if record else 0, "wall_seconds": round(seconds, 1)}
+            "checks": record.get("checks", 0) if record else 0,
+            "replans": len(record.get("replans", [])) if record else 0, "wall_seconds": round(seconds, 1)}
 
 
 def print_row(row, done, total):
     mark = "ok " if row["counts"] else "NO "
     kind = "feasible  " if row["feasible"] else "infeasible"
     print(f"[{done:3d}/{total}] {mark} {row['domain']:12s} {row['variant']:28s} seed {row['seed']}  {kind} "
-          f"{row['outcome']:17s} {row['wall_seconds']:6.1f} s  {row['why'][:160]}", flush=True)
+          f"{row['outcome']:17s} {row['wall_seconds']:6.1f} s  {row['replans']} replans  {row['why'][:160]}", flush=True)
 
 
 def summarize(rows):
-    print("\n| domain | feasible runs with a plan for every goal (or, run whole, every goal true) | infeasible runs refused for the stated cause | median wall s |")
-    print("|---|---|---|---|")
+    print("\n| domain | feasible runs with a plan for every goal (or, run whole, every goal true) | infeasible runs refused for the stated cause | avg. replans | median wall s |")
+    print("|---|---|---|---|---|")
     totals = {True: [0, 0], False: [0, 0]}
     for domain in sorted({row["domain"] for row in rows}):
         cells = []
@@ -190,9 +191,14 @@ def summarize(rows):
             totals[feasible][1] += len(subset)
             cells.append(f"{good} of {len(subset)}")
         median = statistics.median(row["wall_seconds"] for row in of_domain)
-        print(f"| {domain} | {cells[0]} | {cells[1]} | {median:.1f} |")
+        print(f"| {domain} | {cells[0]} | {cells[1]} | {average_replans(of_domain):.2f} | {median:.1f} |")
     print(f"| all | {totals[True][0]} of {totals[True][1]} | {totals[False][0]} of {totals[False][1]} | "
-          f"{statistics.median(row['wall_seconds'] for row in rows):.1f} |")
+          f"{average_replans(rows):.2f} | {statistics.median(row['wall_seconds'] for row in rows):.1f} |")
+
+
+def average_replans(rows):
+    """Table II's "Avg. replans": plans made again after a failed step, per trial."""
+    return statistics.mean(row.get("replans", 0) for row in rows)
 
 
 def main():
