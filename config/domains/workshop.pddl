@@ -3,7 +3,8 @@
 ; put the driver back on the workbench.
 ;
 ; The robot has one hand and stands at a region to reach into it; drawers
-; and the tool cabinet must be open. BuildSymbolicProblem replaces the roles
+; and the tool cabinet must be open. A screw goes in, and is fastened, only
+; on a worktop (the workbench), never in a drawer it was carried into. BuildSymbolicProblem replaces the roles
 ; by the objects of phi*, whose verified relations (fits_tool_head, fits_in,
 ; near_workpiece) become facts of the initial state.
 (define (domain workshop)
@@ -19,6 +20,7 @@
     (at ?i - item ?l - location)
     (open ?l - location)
     (openable ?l - location)
+    (worktop ?l - location)                        ; static: where the arm works on a workpiece
     (fits_tool_head ?t - tool ?s - screw)          ; static: verified functional relations
     (fits_in ?s - screw ?w - workpiece)
     (near_workpiece ?l - location ?w - workpiece)
@@ -55,12 +57,12 @@
   ; The screw is set into the hole and stays there, loose.
   (:action insert-screw
     :parameters (?s - screw ?w - workpiece ?l - location)
-    :precondition (and (holding ?s) (robot-at ?l) (at ?w ?l) (fits_in ?s ?w))
+    :precondition (and (holding ?s) (robot-at ?l) (at ?w ?l) (worktop ?l) (fits_in ?s ?w))
     :effect (and (inserted ?s ?w) (hand-empty) (not (holding ?s))))
 
   (:action fasten
     :parameters (?t - tool ?s - screw ?w - workpiece ?l - location)
-    :precondition (and (holding ?t) (robot-at ?l) (at ?w ?l) (inserted ?s ?w) (fits_tool_head ?t ?s))
+    :precondition (and (holding ?t) (robot-at ?l) (at ?w ?l) (worktop ?l) (inserted ?s ?w) (fits_tool_head ?t ?s))
     :effect (and (fastened ?s ?w) (used ?t)))
 
   ; Reusable equipment goes back to a place near the work once it was used.

@@ -23,3 +23,4 @@ constants:
 initial_facts:
   - (robot-at home)
   - (hand-empty)
+  - (worktop workbench)       # where a screw is inserted and fastened (the region's id)
