@@ -54,7 +54,7 @@ class PlannerNode {
     if (domain.empty()) throw core::InputError({"PlanTask request: domain: is empty (expected a task domain such as kitchen)"});
     const std::string extension = ".yaml";
     const bool is_file = domain.find('/') != std::string::npos ||
-                         (domain.size() > extension.size() && domain.compare(domain.size() - extension.size(), extension.size(), extension) == 0);
+                         (domain.size() > extension.size() && core::endsWith(domain, extension));
     return is_file ? domain : domains_dir_ + "/" + domain + extension;
   }
 

@@ -100,10 +100,6 @@ class YamlToJson {
   size_t nodes_ = 0;
 };
 
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 }  // namespace
 
 std::string readTextFile(const std::string& path) {

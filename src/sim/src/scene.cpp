@@ -7,6 +7,8 @@
 #include <random>
 #include <sstream>
 
+#include "grab_tamp/core/text.h"
+
 namespace grab_tamp::sim {
 namespace {
 
@@ -288,7 +290,7 @@ std::vector<double> colourOf(const Json& value, const std::string& field, Diagno
 
 std::string variantPath(const std::string& scenes_dir, const std::string& domain, const std::string& variant) {
   const std::string extension = ".yaml";
-  const bool is_file = variant.size() > extension.size() && variant.compare(variant.size() - extension.size(), extension.size(), extension) == 0;
+  const bool is_file = variant.size() > extension.size() && core::endsWith(variant, extension);
   return is_file ? variant : scenes_dir + "/" + domain + "/variants/" + variant + extension;
 }
 

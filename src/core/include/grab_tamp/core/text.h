@@ -10,6 +10,7 @@ namespace grab_tamp::core {
 std::string joined(const std::vector<std::string>& items, const std::string& separator = ", ");
 // Every occurrence of `from` replaced by `to`, left to right, never rescanning what was inserted.
 std::string replaceAll(std::string text, const std::string& from, const std::string& to);
+bool endsWith(const std::string& text, const std::string& suffix);
 // ASCII letters lowered, as PDDL compares names.
 std::string lowerCase(std::string text);
 
