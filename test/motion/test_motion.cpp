@@ -361,6 +361,27 @@ TEST(Grasps, AStickIsHeldFirstNearTheRobotsEndLeaningTowardsTheOther) {
   EXPECT_GT(grasps.front().hand.linear().col(0).dot(along), 0.3) << "the first grasp does not lean towards the far end";
 }
 
+// A compact object's top grasps close across its yaw whichever side the
+// robot comes from; only the lean follows that side.
+TEST(Grasps, ACompactObjectsFingersCloseAcrossItsYawFromEitherSide) {
+  core::ObjectEvidence cup;
+  cup.position = {1.0, 0.0, 0.95};
+  cup.yaw = 0.4;
+  cup.extents.length = cup.extents.width = core::Quantity{0.07, 0.001};
+  cup.extents.height = core::Quantity{0.1, 0.001};
+  const Eigen::Vector3d across(-std::sin(cup.yaw), std::cos(cup.yaw), 0.0);
+  for (const Eigen::Vector2d& robot : {Eigen::Vector2d(0.3, 0.0), Eigen::Vector2d(1.7, 0.0)}) {
+    const std::vector<Grasp> grasps = graspsFor(cup, robot, GraspSettings{});
+    ASSERT_GT(grasps.size(), 1u);
+    for (size_t i = 1; i < grasps.size(); ++i) {  // the first is the side grasp
+      const Eigen::Matrix3d& hand = grasps[i].hand.linear();
+      EXPECT_GT(hand.col(1).dot(across), 0.99) << "from " << robot.transpose() << ", candidate " << i;
+      const Eigen::Vector3d towards_cup(cup.position[0] - robot.x(), cup.position[1] - robot.y(), 0.0);
+      EXPECT_GE(hand.col(0).dot(towards_cup), -1e-9) << "from " << robot.transpose() << ", candidate " << i << " leans back";
+    }
+  }
+}
+
 core::ObjectEvidence lyingPart(double length, double width, double height) {
   core::ObjectEvidence part;
   part.position = {0.8, -0.5, 0.63};
