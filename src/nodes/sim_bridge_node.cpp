@@ -537,14 +537,15 @@ class SimBridge {
     double until = 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (!goal->grasp) world_->detach();
-      world_->setFingerOpening(goal->width);
+      if (goal->grasp) world_->setFingerOpening(goal->width);
+      else world_->release(goal->width);
       until = grip_until_ = world_->data()->time + kGripSeconds;
     }
     while (ros::ok()) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (world_->data()->time >= until) {
+          if (!goal->grasp) world_->detach();
           const std::string object = world_->objectBetweenFingers();
           if (!object.empty() && goal->grasp) world_->attach(object);
           for (const auto& [id, state] : process_->states()) process_->setHeld(id, id == world_->held());

@@ -29,9 +29,10 @@ class SimController : public motion::Controller {
     follow(joints, trajectory);
   }
   void open(double width) override {
+    world_.release(width);
+    step(kFingerTime);
     world_.detach();
     markHeld();
-    fingers(width);
   }
   std::string close(double width) override {
     fingers(width);

@@ -203,24 +203,29 @@ TEST_F(WorkshopProcess, TheFasteningAndTheReturnedDriverAreCredited) {
   EXPECT_TRUE(results[1].satisfied) << results[1].detail;
 }
 
-TEST(Grasping, ClosedFingersOnAnObjectWeldItToTheHandUntilReleased) {
-  SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", 1);
+// Stands the stirrer upright between the open pads, closes them on it and
+// welds it to the hand; returns its body.
+int holdUprightStirrer(SimWorld& world) {
   world.setJointTargets({"finger_left", "finger_right"}, {0.04, 0.04});
   world.step(0.5);
-  // Stand the stirrer upright between the open pads, then close them on it.
   const int site = requireId(world.model(), mjOBJ_SITE, "grasp_site");
   const mjtNum* grasp = world.data()->site_xpos + 3 * site;
   const mjtNum* frame = world.data()->site_xmat + 9 * site;  // row-major: column 0 is the approach
   const mjtNum approach[3] = {frame[0], frame[3], frame[6]};
-  ASSERT_LT(approach[2], -0.9) << "the hand of the home posture points down";
+  EXPECT_LT(approach[2], -0.9) << "the hand of the home posture points down";
   const mjtNum axis[3] = {0, 1, 0};
   const mjtNum at[3] = {grasp[0] - 0.03 * approach[0], grasp[1] - 0.03 * approach[1], grasp[2] - 0.03 * approach[2]};
   pose(world, "stirrer_1", at, axis, 3.14159 / 2);  // upright, along the approach
   world.setJointTargets({"finger_left", "finger_right"}, {0.0, 0.0});
   world.step(0.3);
-  ASSERT_EQ(world.objectBetweenFingers(), "stirrer_1");
+  EXPECT_EQ(world.objectBetweenFingers(), "stirrer_1");
   world.attach("stirrer_1");
-  const int body = requireId(world.model(), mjOBJ_BODY, "stirrer_1");
+  return requireId(world.model(), mjOBJ_BODY, "stirrer_1");
+}
+
+TEST(Grasping, ClosedFingersOnAnObjectWeldItToTheHandUntilReleased) {
+  SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", 1);
+  const int body = holdUprightStirrer(world);
   world.setJointTargets({"arm_4"}, {1.2});  // raise the forearm: the stirrer goes along
   const double before = world.data()->xpos[3 * body + 2];
   world.step(1.0);
@@ -233,6 +238,28 @@ TEST(Grasping, ClosedFingersOnAnObjectWeldItToTheHandUntilReleased) {
   EXPECT_TRUE(world.held().empty());
 }
 
+// Opening the hand lets go of the object only once neither pad touches it:
+// until then the weld holds it where the squeezing pads would push it.
+TEST(Grasping, AReleasedObjectIsLetGoOnceThePadsNoLongerTouchIt) {
+  SimWorld world(kScenes, "kitchen", "k01_counter_and_d1", 1);
+  const int body = holdUprightStirrer(world);
+  const mjtNum start[3] = {world.data()->xpos[3 * body], world.data()->xpos[3 * body + 1], world.data()->xpos[3 * body + 2]};
+  world.release(0.09);
+  world.step(world.model()->opt.timestep);
+  EXPECT_EQ(world.held(), "stirrer_1") << "let go while the pads still press on it";
+  double moved_while_held = 0;
+  const double deadline = world.data()->time + 1.0;
+  while (!world.held().empty() && world.data()->time < deadline) {
+    moved_while_held = std::max(moved_while_held, mju_dist3(start, world.data()->xpos + 3 * body));
+    world.step(world.model()->opt.timestep);
+  }
+  EXPECT_TRUE(world.held().empty()) << "never let go";
+  EXPECT_TRUE(world.objectBetweenFingers().empty());
+  EXPECT_LT(moved_while_held, 0.002);
+  world.step(0.5);
+  EXPECT_LT(world.data()->xpos[3 * body + 2], start[2] - 0.01);  // let go, it falls
+}
+
 TEST(ProcessSettings, MissingThresholdsAreNamed) {
   core::Json document = core::loadDocument(kScenes + "/process.yaml");
   document.erase("stir_floor");
@@ -243,6 +270,26 @@ TEST(ProcessSettings, MissingThresholdsAreNamed) {
   } catch (const core::InputError& error) {
     EXPECT_NE(std::string(error.what()).find("process.yaml: stir_floor: required threshold is missing"), std::string::npos);
     EXPECT_NE(std::string(error.what()).find("process.yaml: pour_tilt: must be > 0"), std::string::npos);
+  }
+}
+
+// A screw let go upright a little above the hole, up to 6 mm off its axis,
+// slides down the countersink into it and seats there by its head, on the
+// axis, as the fastening needs it.
+TEST(WorkshopPhysics, AScrewLetGoOffTheHolesAxisSlidesDownTheCountersinkAndSeats) {
+  for (double off : {0.0, 0.003, 0.006}) {
+    SimWorld world(kScenes, "workshop", "w01_driver_in_cabinet", 1);
+    const mjtNum top_local[3] = {0, 0, world.variant().findObject("workpiece_1")->size.at("height")};
+    mjtNum top[3];
+    ObjectFrames::point(world, "workpiece_1", top_local, top);
+    const mjtNum tip[3] = {top[0] + 0.8 * off, top[1] + 0.6 * off, top[2] + 0.003};
+    pose(world, "screw_phillips_1", tip);
+    world.step(2.0);
+    const mjtNum head_local[3] = {0, 0, world.variant().findObject("screw_phillips_1")->size.at("length")};
+    mjtNum head[3];
+    ObjectFrames::point(world, "screw_phillips_1", head_local, head);
+    EXPECT_LT(std::hypot(head[0] - top[0], head[1] - top[1]), 0.001) << "let go " << off << " m off the axis";
+    EXPECT_NEAR(head[2] - top[2], -0.003, 0.0015) << "let go " << off << " m off the axis: the head does not seat on the countersink";
   }
 }
 

@@ -84,7 +84,7 @@ class ShapeWriter {
   }
   void tilted(double hx, double hy, double hz, double x, double y, double z, const std::string& euler) {
     text_ += "<geom name=\"" + name() + "\" type=\"box\" size=\"" + vec({hx, hy, hz}) + "\" pos=\"" + vec({x, y, z}) +
-             "\" euler=\"" + euler + "\"" + kGroup + " rgba=\"" + rgba_ + "\"/>";
+             "\" euler=\"" + euler + "\"" + contact_ + kGroup + " rgba=\"" + rgba_ + "\"/>";
   }
   void cylinder(double radius, double half_height, double x, double y, double z, const std::string& euler = "0 0 0") {
     round("cylinder", radius, half_height, x, y, z, euler);
@@ -160,14 +160,20 @@ class ShapeWriter {
 
   // A block with a square hole through its top (the marked fastening
   // target), countersunk: four faces at 45 degrees lead a shank that comes
-  // down off the hole's centre by up to kCountersink into it.
+  // down off the hole's centre by up to kCountersink into it. The faces are
+  // smooth metal (a screw's tip slides down a 45-degree face only with a
+  // friction below 1), and its contacts stiff: under MuJoCo's default soft
+  // contact a screw head that lands at half a metre per second sinks through
+  // a few millimetres of countersink into the hole. Thick slabs keep the way
+  // out of a contact through their face, not through their far side.
   void workpiece() {
     const double height = s("height"), hole = s("hole"), sink = kCountersink;
+    contact_ = " priority=\"1\" friction=\"0.2 0.005 0.0001\" solref=\"0.004 1\"";
     around(hole, 0, height - sink);
     around(hole + 2 * sink, height - sink, height);
     // Each face a slab whose inner side runs from the hole's edge `sink` below
     // the top out to `sink` beyond it at the top; the slabs overlap in the corners.
-    const double half_thickness = sink / (2 * std::sqrt(2.0)), half_slope = sink / std::sqrt(2.0);
+    const double half_thickness = sink, half_slope = sink / std::sqrt(2.0);
     const double across = hole / 2 + sink, out = hole / 2 + sink / 2 + half_thickness / std::sqrt(2.0);
     const double z = height - sink / 2 - half_thickness / std::sqrt(2.0);
     for (double side : {-1.0, 1.0}) {
@@ -188,6 +194,7 @@ class ShapeWriter {
 
   const ObjectSpec& object_;
   std::string rgba_, text_;
+  std::string contact_;  // the boxes' contact attributes, where an object's differ from MuJoCo's defaults
   int parts_ = 0;
 };
 

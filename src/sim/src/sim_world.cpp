@@ -103,6 +103,7 @@ void SimWorld::step(double seconds) {
       data_->qfrc_applied[controlled.dof] =
           (controlled.gravity_compensated ? data_->qfrc_bias[controlled.dof] : 0.0) + controlled.feedforward;
     approachFingerOpening(model()->opt.timestep);
+    if (releasing_ && !padContacts().count(held_)) detach();
     // It knows its payload too: a held object's weight is carried, not left to sag the arm.
     if (held_body_ >= 0) data_->xfrc_applied[6 * held_body_ + 2] = -model()->body_mass[held_body_] * model()->opt.gravity[2];
     mj_step(model(), data());
@@ -181,9 +182,10 @@ void SimWorld::setJointTargets(const std::vector<std::string>& joints, const std
   }
 }
 
-std::string SimWorld::objectBetweenFingers() const {
+// Free objects touching the finger pads: bit 1 the left pad, bit 2 the right one.
+std::map<std::string, int> SimWorld::padContacts() const {
   const int left = requireId(model(), mjOBJ_GEOM, "finger_left_pad"), right = requireId(model(), mjOBJ_GEOM, "finger_right_pad");
-  std::map<std::string, int> touching;  // object -> bit 1: left pad, bit 2: right pad
+  std::map<std::string, int> touching;
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& contact = data_->contact[c];
     for (const auto& [pad, other] : {std::pair{contact.geom1, contact.geom2}, std::pair{contact.geom2, contact.geom1}}) {
@@ -193,7 +195,11 @@ std::string SimWorld::objectBetweenFingers() const {
       if (side && graspable) touching[object] |= side;  // not the table the pads press on
     }
   }
-  for (const auto& [object, sides] : touching)
+  return touching;
+}
+
+std::string SimWorld::objectBetweenFingers() const {
+  for (const auto& [object, sides] : padContacts())
     if (sides == 3) return object;
   return "";
 }
@@ -216,7 +222,13 @@ void SimWorld::attach(const std::string& object) {
   held_body_ = body;
 }
 
+void SimWorld::release(double width) {
+  setFingerOpening(width);
+  releasing_ = !held_.empty();
+}
+
 void SimWorld::detach() {
+  releasing_ = false;
   if (held_.empty()) return;
   scene_.model->eq_active[requireId(model(), mjOBJ_EQUALITY, graspWeldName(held_))] = 0;
   mju_zero(data_->xfrc_applied + 6 * held_body_, 6);

@@ -78,6 +78,11 @@ class SimWorld {
   // Welds the object to the hand where it is now; detach() releases it.
   void attach(const std::string& object);
   void detach();
+  // Opens the fingers to `width` and lets the held object go once neither
+  // pad touches it: a weld released while a pad still presses leaves that
+  // pad to fling or spin a light object out of the hand. detach() lets it
+  // go in any case, at the end of the gripper's motion.
+  void release(double width);
   const std::string& held() const { return held_; }
 
  private:
@@ -87,6 +92,7 @@ class SimWorld {
   // Puts the robot's joints named in the file at their positions, and holds them there.
   void goHome(const std::string& path);
   void approachFingerOpening(double seconds);
+  std::map<std::string, int> padContacts() const;
   OffscreenRenderer& renderer();  // made on the first render: a world that is never looked at needs no GL
   std::pair<int, int> imageSize(const std::string& camera) const;  // render()'s width and height
 
@@ -99,6 +105,7 @@ class SimWorld {
   int held_body_ = -1;
   std::array<int, 2> finger_actuators_{-1, -1};  // set by the first setFingerOpening
   double finger_goal_ = 0;
+  bool releasing_ = false;
   std::vector<int> object_of_geom_;  // index into instance_labels_, -1 for the robot and unnamed fixtures
   std::vector<InstanceLabel> instance_labels_;
   struct ControlledDof {
