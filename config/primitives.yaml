@@ -12,8 +12,9 @@ motion:
   stir_above_floor: 0.004 # a stroke stops this close to the floor perception measured
   hover: 0.05             # a free end waits this far above a rim before it goes in
   insert_depth: 0.03      # an inserted end goes at least this far below the rim, on to the floor where the arm clears the rim
-  hole_entry: -0.003      # over a hole (a target with no opening: a workpiece's countersunk hole) the end is let go this far below the top (negative: above)
-  fasten_turn: 1.5        # radians the wrist turns a tool on a screw head
+  hole_entry: 0.004       # over a hole (a target with no opening: a workpiece's countersunk hole) the end is let go this far below the top (negative: above),
+                          # inside the countersink, so that it cannot tip over on the way in
+  fasten_turn: 0.6        # radians the wrist turns a tool on a screw head (1.5 met the forearm with the palm from many stands)
   step_attempts: 3        # runs of a step whose motion failed (IK, planning, collision) before it put anything down
 
 domains:

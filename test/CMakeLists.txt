@@ -133,6 +133,7 @@ add_rostest_gtest(test_trial ros/trial_infeasible.test ros/test_trial.cpp)
 # The feasible Kitchen trial twice (Python): both succeed, and the records agree (lockstep).
 add_rostest(ros/trial_repeat.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_replan.test DEPENDENCIES test_trial)
+add_rostest(ros/trial_domains.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_planning_failure.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_seats.test DEPENDENCIES test_trial)
 add_rostest(ros/trial_perception_killed.test DEPENDENCIES test_trial)

@@ -333,6 +333,20 @@ double floorDepth(const core::ObjectEvidence& vessel) {
   return std::min(depth.value + kFloorStddevs * depth.stddev, heightOf(vessel) - kThinnestBottom);
 }
 
+// What the robot believes of a part it let go into a hole, thin end first:
+// it stands upright in it, its thick end (a screw's head) at the hole's top.
+// Its long axis is now its height, and it is as wide as its thick end was
+// high lying down.
+void standInHole(core::ObjectEvidence& part, const Eigen::Vector3d& top) {
+  core::Extents& e = part.extents;
+  part.position = {top.x(), top.y(), top.z()};
+  if (!e.length || !e.width || !e.height) return;
+  const core::Quantity length = *e.length, thickest = e.height->value > e.width->value ? *e.height : *e.width;
+  e = {thickest, thickest, length};
+  part.position[2] -= length.value / 2;
+  part.thin_end = std::array<double, 3>{0.0, 0.0, -length.value / 3};
+}
+
 // Strokes (stir) or a single insertion (insert) of the held object's free
 // end into the target vessel, down to its inner floor.
 class IntoVessel : public Primitive {
@@ -375,10 +389,9 @@ class IntoVessel : public Primitive {
     }
     if (stir_) return believeReleased(m.placeBack(), *args.object, m);
     const Outcome released = m.release(context.settings.hover);
-    if (released) {
-      args.object->position = {rim.x(), rim.y(), rim.z()};
-      args.object->region = "in " + vessel.id;  // travels with the vessel, on no region's surface
-    }
+    if (released && into_hole) standInHole(*args.object, rim);
+    else if (released) args.object->position = {rim.x(), rim.y(), rim.z()};
+    if (released) args.object->region = "in " + vessel.id;  // travels with the vessel, on no region's surface
     return released;
   }
 
