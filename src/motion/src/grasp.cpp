@@ -46,16 +46,12 @@ Eigen::Isometry3d downwardHand(const Eigen::Vector3d& at, const Eigen::Vector3d&
 }
 
 // Where along an object a top grasp holds it (`offset` along `lean`), which
-// way along it the hand leans from straight down, by how much, and along
-// which axis the fingers close.
+// way along it the hand leans from straight down, and by how much.
 struct Hold {
   double offset;
   Eigen::Vector3d lean;
   std::vector<double> pitches;
-  Eigen::Vector3d closing;
 };
-
-Eigen::Vector3d squareTo(const Eigen::Vector3d& lean) { return {-lean.y(), lean.x(), 0.0}; }
 
 // Leaning towards the free end, the hand comes from above once that end
 // points down (into a vessel, onto a screw head), not with the wrist below
@@ -65,24 +61,25 @@ Eigen::Vector3d squareTo(const Eigen::Vector3d& lean) { return {-lean.y(), lean.
 // the pads along it at the support, on a thin shank as on a head, the hand
 // upright and level once the thin end points down; then leaning towards the
 // thin end. A short one is held no nearer its end than a quarter of its length.
+std::vector<Hold> holdsOf(const core::ObjectEvidence& object, const Eigen::Vector2d& from, const GraspSettings& s) {
+  Eigen::Vector3d along(std::cos(object.yaw), std::sin(object.yaw), 0.0);
+  const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
+  if (along.dot(away) < 0) along = -along;
+  if (!isElongated(object)) return {{0.0, along, kPitches}};
+  const double length = object.extents.length->value;
+  const double reach = length / 2 - std::min(s.end_margin, length / 4);
+  if (!object.thin_end) return {{-reach, along, kPitches}, {reach, along, kPitches}, {0.0, along, kPitches}};
+  const Eigen::Vector3d thick = along.dot(Eigen::Vector3d(object.thin_end->data())) > 0 ? Eigen::Vector3d(-along) : along;
+  return {{reach, thick, {0.0}}, {-reach, -thick, {0.5, 0.8, 1.1}}, {0.0, -thick, kPitches}};
+}
+
 // The fingers close across the lean of an elongated object's hold, and
 // across a compact object's yaw from whichever side the robot comes: turned
 // half round with that side, the hand leaves the wrist where the arm reaches
 // a compact object's place worse.
-std::vector<Hold> holdsOf(const core::ObjectEvidence& object, const Eigen::Vector2d& from, const GraspSettings& s) {
-  const Eigen::Vector3d yaw_axis(std::cos(object.yaw), std::sin(object.yaw), 0.0);
-  const Eigen::Vector3d away(object.position[0] - from.x(), object.position[1] - from.y(), 0.0);
-  const Eigen::Vector3d along = yaw_axis.dot(away) < 0 ? Eigen::Vector3d(-yaw_axis) : yaw_axis;
-  if (!isElongated(object)) return {{0.0, along, kPitches, squareTo(yaw_axis)}};
-  const double length = object.extents.length->value;
-  const double reach = length / 2 - std::min(s.end_margin, length / 4);
-  if (!object.thin_end)
-    return {{-reach, along, kPitches, squareTo(along)}, {reach, along, kPitches, squareTo(along)},
-            {0.0, along, kPitches, squareTo(along)}};
-  const Eigen::Vector3d thick = along.dot(Eigen::Vector3d(object.thin_end->data())) > 0 ? Eigen::Vector3d(-along) : along;
-  return {{reach, thick, {0.0}, squareTo(thick)},
-          {-reach, -thick, {0.5, 0.8, 1.1}, squareTo(-thick)},
-          {0.0, -thick, kPitches, squareTo(-thick)}};
+Eigen::Vector3d closingAxis(const core::ObjectEvidence& object, const Hold& hold) {
+  if (isElongated(object)) return {-hold.lean.y(), hold.lean.x(), 0.0};
+  return {-std::sin(object.yaw), std::cos(object.yaw), 0.0};
 }
 
 void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& from, double bottom, const GraspSettings& s,
@@ -97,7 +94,7 @@ void addTopGrasps(const core::ObjectEvidence& object, const Eigen::Vector2d& fro
       const double lowest = s.finger_tip * std::cos(pitch) + s.pad_half_height * std::sin(pitch);
       const double z = std::max(bottom + height - std::min(s.top_depth, height / 2), bottom + lowest - 0.001);
       const Eigen::Vector3d at(object.position[0], object.position[1], z);
-      grasps.push_back(withPregrasp(downwardHand(at + hold.offset * hold.lean, hold.lean, hold.closing, pitch), width, s.approach));
+      grasps.push_back(withPregrasp(downwardHand(at + hold.offset * hold.lean, hold.lean, closingAxis(object, hold), pitch), width, s.approach));
     }
 }
 
