@@ -15,6 +15,7 @@
   <arg name="inspection_order" default="fm" doc="fm (the FM's pi_R) or fixed (the domain's region order)"/>
   <arg name="until" default="execute" doc="execute (the whole trial) or plan (stop once the plan is made: outcome PLANNED)"/>
   <arg name="reobserve" default="true" doc="take closer looks with the head camera at what the grounding left unknown (REOBSERVE)"/>
+  <arg name="look_before_grasp" default="true" doc="look at each object with the head camera before the hand first reaches for it, and at a compact tool in the hand"/>
   <arg name="output_dir" default="/tmp/grab_tamp_trial" doc="trial.json, FM exchanges, PDDL and the bag go here"/>
   <arg name="real_time_factor" default="0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
   <arg name="pause_when_idle" default="true" doc="the world steps only while the robot moves, not while nodes think: a variant and seed give the same trial"/>
@@ -65,6 +66,7 @@
     <arg name="domain" value="$(arg domain)"/>
     <arg name="variant" value="$(arg variant)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="look_before_grasp" value="$(arg look_before_grasp)"/>
   </include>
 
   <node pkg="grab_tamp" type="coordinator_node" name="coordinator" output="screen" required="$(arg exit_with_coordinator)">

@@ -499,6 +499,7 @@ class Coordinator {
     ExecutePlanGoal goal;
     goal.plan = plan_;
     goal.resume = !done_.empty() || !failed_steps_.empty();
+    goal.vocabulary = spec_.vocabulary;
     const int steps_before = static_cast<int>(step_records_.size());  // run under earlier plans, the failed ones too
     client.sendGoal(goal, ExecuteClient::SimpleDoneCallback(), ExecuteClient::SimpleActiveCallback(),
                     [this, steps_before](const ExecutePlanFeedbackConstPtr& feedback) {
@@ -513,6 +514,9 @@ class Coordinator {
     const auto result = client.getResult();
     for (const auto& recovery : result->recoveries) recoveries_.push_back(recovery);
     record_["recoveries"] = recoveries_;
+    for (const auto& look : result->looks) looks_before_grasps_.push_back(look);
+    record_["looks_before_grasps"] = looks_before_grasps_;
+    graph_ = call<GetGraph>("/observed_graph/get", {}, Repeatable::Yes).graph;  // with what those looks saw
     recordSteps(result->steps, steps_before);
     const int failed = result->success ? static_cast<int>(plan_.steps.size()) : std::clamp<int>(result->failed_step, 0, plan_.steps.size() - 1);
     rememberStepsDone(failed);
@@ -861,6 +865,7 @@ class Coordinator {
   std::map<std::string, std::string> roles_used_;  // object -> the role instance a step done used it as
   Json replans_ = Json::array(), step_records_ = Json::array();
   std::vector<std::string> recoveries_;
+  std::vector<std::string> looks_before_grasps_;  // the executor's, as its results listed them
   std::vector<std::string> inspected_;
   std::vector<coordinator::Look> looks_;  // the closer looks taken, in order
   Json views_ = Json::array();            // and their records

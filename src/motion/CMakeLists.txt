@@ -8,6 +8,7 @@ add_library(grab_tamp_motion
   src/collision_world.cpp
   src/arm_chain.cpp
   src/grasp.cpp
+  src/held_object.cpp
   src/kinematic_model.cpp
   src/look.cpp
   src/manipulator.cpp

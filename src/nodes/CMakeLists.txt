@@ -27,7 +27,7 @@ add_executable(observed_graph_node observed_graph_node.cpp)
 target_link_libraries(observed_graph_node PRIVATE grab_tamp_conversions grab_tamp_perception grab_tamp_sim)
 
 add_executable(motion_executor_node motion_executor_node.cpp)
-target_link_libraries(motion_executor_node PRIVATE grab_tamp_conversions grab_tamp_motion grab_tamp_sim)
+target_link_libraries(motion_executor_node PRIVATE grab_tamp_conversions grab_tamp_motion grab_tamp_perception grab_tamp_sim)
 
 install(TARGETS grab_tamp_conversions grounding_node astar_planner_node fm_spec_node sim_bridge_node perception_node
                 observed_graph_node motion_executor_node

@@ -9,9 +9,16 @@
 // once; a failed step that another plan may avoid is marked replannable,
 // and a goal may resume the robot where the last one left it. The actionlib server ~look (grab_tamp/Look) takes a closer look
 // with the head camera: it drives the base to a stand near a point and
-// aims the head at it. Parameters: ~scenes_dir, ~domain, ~variant, ~seed (the scene the
-// collision world is built from), ~motion_config, ~primitives_config,
-// ~sim_bridge (its namespace), ~action_timeout (s of wall time per motion).
+// aims the head at it. Before the hand first reaches for an object, the
+// executor looks at it (~look_before_grasp): from where the robot stands, or
+// where the head cannot aim there, from ~look_distance m; one
+// observation through perception's ~look_view (~observe_service, with the
+// goal's vocabulary), of which what matches the object (association by
+// ~perception's rule) refines the belief and G_O (~update_graph_service);
+// the result lists each look and what it changed. Parameters: ~scenes_dir,
+// ~domain, ~variant, ~seed (the scene the collision world is built from),
+// ~motion_config, ~primitives_config, ~sim_bridge (its namespace),
+// ~action_timeout (s of wall time per motion).
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
 #include <ompl/util/RandomNumbers.h>
@@ -25,15 +32,21 @@
 #include <grab_tamp/GripperAction.h>
 #include <grab_tamp/InspectRegion.h>
 #include <grab_tamp/LookAction.h>
+#include <grab_tamp/Observe.h>
+#include <grab_tamp/UpdateGraph.h>
 
+#include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "conversions.h"
+#include "grab_tamp/core/evidence.h"
 #include "grab_tamp/core/text.h"
 #include "grab_tamp/motion/look.h"
 #include "grab_tamp/motion/motion_error.h"
 #include "grab_tamp/motion/primitives.h"
+#include "grab_tamp/perception/association.h"
+#include "grab_tamp/perception/perception_settings.h"
 #include "grab_tamp/sim/scene.h"
 
 namespace {
@@ -53,6 +66,10 @@ struct Settings {
   std::string graph_service = "/observed_graph/get";
   int seed = 0;
   double action_timeout = 120.0;
+  bool look_before_grasp = true;
+  double look_distance = 0.55;
+  std::string look_view = "head_camera", observe_service = "/perception/observe", update_graph_service = "/observed_graph/update";
+  perception::AssociationSettings association;
 };
 
 // The sim bridge's actions and services as the motions' Controller. Every
@@ -212,7 +229,9 @@ class MotionExecutor {
         server_(nh, "execute_plan", [this](const ExecutePlanGoalConstPtr& goal) { execute(*goal); }, false),
         look_server_(nh, "look", [this](const LookGoalConstPtr& goal) { look(*goal); }, false),
         controller_(nh_, settings_, [this] { return server_.isPreemptRequested() || look_server_.isPreemptRequested(); }),
-        graph_(nh_.serviceClient<GetGraph>(settings_.graph_service)) {
+        graph_(nh_.serviceClient<GetGraph>(settings_.graph_service)),
+        observe_(nh_.serviceClient<Observe>(settings_.observe_service)),
+        update_graph_(nh_.serviceClient<UpdateGraph>(settings_.update_graph_service)) {
     if (!primitives_.domains.count(settings_.domain))
       throw motion::MotionError(settings_.primitives_config + ": binds no actions for domain '" + settings_.domain + "'");
     server_.start();
@@ -231,6 +250,8 @@ class MotionExecutor {
       else session_->executor->learn(belief());
       motion::Manipulator& manipulator = *session_->manipulator;
       motion::ActionExecutor& executor = *session_->executor;
+      vocabulary_ = goal.vocabulary;
+      looks_.clear();
       motion::Looker(scene_.model.get(), motion_, manipulator, controller_).faceAhead();  // as the last look left it, in the arm's way
       ExecutePlanFeedback feedback;
       manipulator.onPhase([&](const std::string& phase) {
@@ -243,6 +264,7 @@ class MotionExecutor {
         feedback.action = planned.action;
         ROS_INFO("motion_executor: step %d/%zu: (%s %s)", step + 1, goal.plan.steps.size(), planned.action.c_str(),
                  core::joined(planned.args, " ").c_str());
+        current_step_ = step;
         const size_t recovered = executor.recoveries().size();
         const StepClock clock(controller_);
         const motion::Outcome outcome = executor.execute(planned.action, planned.args);
@@ -260,6 +282,7 @@ class MotionExecutor {
           return fail(result, step, std::string(motion::toString(outcome.failure)) + ": " + outcome.detail);
         }
       }
+      result.looks = looks_;
       result.success = true;
       server_.setSucceeded(result);
     } catch (const motion::MotionCancelled& cancelled) {
@@ -283,7 +306,78 @@ class MotionExecutor {
     Session session;
     session.manipulator = std::make_unique<motion::Manipulator>(scene_.model.get(), motion_, controller_, static_cast<unsigned>(settings_.seed));
     session.executor = std::make_unique<motion::ActionExecutor>(*session.manipulator, belief(), primitives_, settings_.domain);
+    if (settings_.look_before_grasp) {
+      session.executor->lookBeforeGrasping([this](core::ObjectEvidence& object) { lookBeforeGrasp(object); });
+      session.executor->lookingAtHeld([this](const core::ObjectEvidence& held) { return lookAtHeld(held); });
+    }
     session_ = std::move(session);
+  }
+
+  // One look at `object` with the head camera; what of the view matches it
+  // refines the belief and G_O. A look that fails, or sees nothing of it,
+  // leaves the grasp to what was seen before.
+  void lookBeforeGrasp(core::ObjectEvidence& object) {
+    const std::string what = "step " + std::to_string(current_step_ + 1) + ": " + object.id;
+    motion::Looker looker(scene_.model.get(), motion_, *session_->manipulator, controller_);
+    const Eigen::Vector3d centre(object.position[0], object.position[1], object.position[2]);
+    // From where the robot stands when the head can aim there, else from a stand nearer.
+    motion::LookOutcome looked = looker.aimFromHere(centre);
+    if (!looked.outcome) looked = looker.look(centre, settings_.look_distance);
+    const std::optional<core::ObjectEvidence> seen = looked.outcome ? observedAgain(object) : std::nullopt;
+    looker.faceAhead();
+    if (!looked.outcome) return noteLook(what + ": no look (" + looked.outcome.detail + "); grasped as seen before");
+    if (!seen) return noteLook(what + ": not seen from the look; grasped as seen before");
+    const std::string before = extentsText(object);
+    core::refineEvidence(object, *seen);
+    UpdateGraph update;
+    update.request.objects = {nodes::toMsg(*seen)};
+    if (!update_graph_.call(update) || !update.response.success)
+      ROS_WARN("motion_executor: the observed graph (%s) took no look", settings_.update_graph_service.c_str());
+    noteLook(what + ": seen again, " + before + " -> " + extentsText(object) + (object.thin_end ? ", thin end told" : ""));
+  }
+
+  // The held object, from where the robot stands, before its free end goes to work.
+  std::optional<core::ObjectEvidence> lookAtHeld(const core::ObjectEvidence& held) {
+    const std::string what = "step " + std::to_string(current_step_ + 1) + ": " + held.id + " in the hand";
+    motion::Looker looker(scene_.model.get(), motion_, *session_->manipulator, controller_);
+    const motion::LookOutcome looked =
+        looker.aimFromHere(Eigen::Vector3d(held.position[0], held.position[1], held.position[2]), true);
+    const std::optional<core::ObjectEvidence> seen = looked.outcome ? observedAgain(held) : std::nullopt;
+    looker.faceAhead();
+    if (!looked.outcome) noteLook(what + ": no look (" + looked.outcome.detail + ")");
+    else if (!seen) noteLook(what + ": not seen from here");
+    else noteLook(what + ": seen " + extentsText(*seen) + (seen->thin_end ? ", thin end told" : ""));
+    return seen;
+  }
+
+  std::optional<core::ObjectEvidence> observedAgain(const core::ObjectEvidence& object) {
+    Observe observe;
+    observe.request.vocabulary = vocabulary_;
+    observe.request.views = {settings_.look_view};
+    if (!observe_.call(observe) || !observe.response.success) {
+      ROS_WARN("motion_executor: perception (%s) did not observe: %s", settings_.observe_service.c_str(),
+               observe.response.message.c_str());
+      return std::nullopt;
+    }
+    const std::vector<core::ObjectEvidence> observations = nodes::fromMsg(observe.response.objects);
+    const auto match = perception::observationOf(object, observations, settings_.association);
+    if (!match) return std::nullopt;
+    core::ObjectEvidence seen = observations[*match];
+    seen.id = object.id;
+    return seen;
+  }
+
+  static std::string extentsText(const core::ObjectEvidence& object) {
+    if (!object.extents.length || !object.extents.width) return "unmeasured";
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3f x %.3f m at (%.3f, %.3f)", object.extents.length->value, object.extents.width->value,
+                  object.position[0], object.position[1]);
+    return text;
+  }
+
+  void noteLook(const std::string& look) {
+    ROS_INFO("motion_executor: look before grasping, %s", look.c_str());
+    looks_.push_back(look);
   }
 
   void look(const LookGoal& goal) {
@@ -328,6 +422,7 @@ class MotionExecutor {
   }
 
   void fail(ExecutePlanResult& result, int step, const std::string& reason) {
+    result.looks = looks_;
     result.failed_step = step;
     result.reason = reason;
     ROS_WARN("motion_executor: step %d failed: %s", step + 1, reason.c_str());
@@ -366,8 +461,11 @@ class MotionExecutor {
   ExecuteServer server_;
   LookServer look_server_;
   BridgeController controller_;
-  ros::ServiceClient graph_;
+  ros::ServiceClient graph_, observe_, update_graph_;
   std::optional<Session> session_;
+  std::vector<std::string> vocabulary_;  // the goal's, for the looks before grasps
+  std::vector<std::string> looks_;
+  int current_step_ = 0;
 };
 
 }  // namespace
@@ -388,6 +486,21 @@ int main(int argc, char** argv) {
   settings.sim_bridge = private_nh.param("sim_bridge", settings.sim_bridge);
   settings.graph_service = private_nh.param("graph_service", settings.graph_service);
   settings.action_timeout = private_nh.param("action_timeout", settings.action_timeout);
+  settings.look_before_grasp = private_nh.param("look_before_grasp", settings.look_before_grasp);
+  settings.look_distance = private_nh.param("look_distance", settings.look_distance);
+  settings.look_view = private_nh.param("look_view", settings.look_view);
+  settings.observe_service = private_nh.param("observe_service", settings.observe_service);
+  settings.update_graph_service = private_nh.param("update_graph_service", settings.update_graph_service);
+  if (settings.look_before_grasp) {
+    const auto perception = nodes::loadConfigParam<perception::PerceptionSettings>(
+        private_nh, "perception", "config/perception.yaml", perception::PerceptionSettings::fromDocument);
+    if (!perception) return 1;
+    settings.association = perception->association;
+  }
+  if (!(settings.look_distance > 0)) {
+    ROS_FATAL("motion_executor: ~look_distance must be > 0 (metres)");
+    return 1;
+  }
   if (settings.action_timeout <= 0) {
     ROS_FATAL("motion_executor: ~action_timeout must be > 0 (seconds)");
     return 1;

@@ -6,6 +6,7 @@
 
 #include "grab_tamp/motion/arm_chain.h"
 #include "grab_tamp/motion/grasp.h"
+#include "grab_tamp/motion/held_object.h"
 #include "grab_tamp/motion/motion_error.h"
 #include "grab_tamp/motion/motion_planner.h"
 #include "grab_tamp/motion/trajectory.h"
@@ -13,6 +14,63 @@
 
 namespace grab_tamp::motion {
 namespace {
+
+// A driver believed 7 cm long (its handle, seen end-on), held at its
+// believed centre and now lying level at (1, 0, 1) turned by 0.3 rad.
+Eigen::Isometry3d heldDriverNow() {
+  return Eigen::Translation3d(1.0, 0.0, 1.0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::Isometry3d::Identity();
+}
+
+// An observation of it in the world frame: its box centred at `centre` (in
+// the believed frame), `length` long along `yaw_off` from the believed axis,
+// its thin end at `thin` (believed frame) when given.
+core::ObjectEvidence seenHeld(const Eigen::Vector3d& centre, double length, double yaw_off,
+                              std::optional<Eigen::Vector3d> thin = std::nullopt) {
+  const Eigen::Isometry3d now = heldDriverNow();
+  const Eigen::Vector3d at = now * centre;
+  core::ObjectEvidence seen;
+  seen.position = {at.x(), at.y(), at.z()};
+  seen.yaw = 0.3 + yaw_off;
+  seen.extents.length = core::Quantity{length, 0.003};
+  if (thin) {
+    const Eigen::Vector3d offset = now * *thin - at;
+    seen.thin_end = std::array<double, 3>{offset.x(), offset.y(), offset.z()};
+  }
+  return seen;
+}
+
+TEST(HeldObject, AViewOfTheWholeObjectMovesItsFrameToTheMiddleOfItsEndsAndTellsItsThinEnd) {
+  // Seen whole: 19 cm from x = -0.035 to 0.155 in the believed frame, reversed yaw, the shaft at +x.
+  const auto in_hand = seenInHand(heldDriverNow(), Eigen::Vector3d::Zero(),
+                                  seenHeld({0.06, 0, 0}, 0.19, M_PI, Eigen::Vector3d(0.155, 0, 0)), 0.35);
+  ASSERT_TRUE(in_hand);
+  EXPECT_TRUE(in_hand->frame.translation().isApprox(Eigen::Vector3d(0.06, 0, 0), 1e-9));
+  EXPECT_TRUE(in_hand->frame.linear().isIdentity(1e-9));
+  EXPECT_DOUBLE_EQ(in_hand->length.value, 0.19);
+  ASSERT_TRUE(in_hand->thin_end);
+  EXPECT_TRUE(in_hand->thin_end->isApprox(Eigen::Vector3d(0.095, 0, 0), 1e-9));
+}
+
+TEST(HeldObject, TheAxisRunsFromWhereTheFingersHoldItToItsThinEnd) {
+  // The box of a round handle seen from one side lies 2 cm off the axis;
+  // the shaft's end, 15 cm from the fingers, 1.5 cm to the side: the
+  // object lies turned in the hand by atan(0.1).
+  const auto in_hand = seenInHand(heldDriverNow(), Eigen::Vector3d::Zero(),
+                                  seenHeld({0.06, 0.02, 0}, 0.19, 0.0, Eigen::Vector3d(0.15, 0.015, 0)), 0.35);
+  ASSERT_TRUE(in_hand);
+  const Eigen::Vector3d along = in_hand->frame.linear().col(0);
+  EXPECT_NEAR(std::atan2(along.y(), along.x()), std::atan(0.1), 1e-9);
+  EXPECT_NEAR(in_hand->frame.translation().y(), 0.06 * std::sin(std::atan(0.1)), 1e-3) << "on the axis, not the box";
+  ASSERT_TRUE(in_hand->thin_end);
+  EXPECT_NEAR(in_hand->thin_end->y(), 0.0, 1e-9);
+}
+
+TEST(HeldObject, AViewWhoseLengthLiesAcrossTheAxisTellsNothing) {
+  EXPECT_FALSE(seenInHand(heldDriverNow(), Eigen::Vector3d::Zero(), seenHeld({0, 0, 0}, 0.19, M_PI / 2), 0.35));
+  core::ObjectEvidence unmeasured = seenHeld({0, 0, 0}, 0.19, 0.0);
+  unmeasured.extents.length.reset();
+  EXPECT_FALSE(seenInHand(heldDriverNow(), Eigen::Vector3d::Zero(), unmeasured, 0.35));
+}
 
 const BasePose kAtCounter{0.45, -0.3, 0.0};  // facing the counter, clear of drawer D1's front
 

@@ -65,15 +65,17 @@ class ShapeSampler {
   // A part lying along `yaw` from (x, y): a thick end (`thick_length` of a
   // cylinder of `thick_radius`, resting on z = 0), then a thin one on the same
   // axis (`thin_length`, `thin_radius`): a driver's handle and shaft. Upper halves.
+  // `thick_arc`: how much of the thick part's upper half was seen, from
+  // its +v side (pi: all of it; pi / 2: the half towards +v, as from a camera there).
   void lyingPart(double x, double y, double yaw, double thick_length, double thick_radius, double thin_length,
-                 double thin_radius) {
+                 double thin_radius, double thick_arc = kPi) {
     const double c = std::cos(yaw), s = std::sin(yaw);
     for (double r = thin_radius; r <= thick_radius; r += spacing_)  // the face where the thin end leaves the thick one
-      for (double a = 0; a <= kPi; a += spacing_ / r) add(x + c * thick_length - s * r * std::cos(a), y + s * thick_length + c * r * std::cos(a),
+      for (double a = 0; a <= thick_arc; a += spacing_ / r) add(x + c * thick_length - s * r * std::cos(a), y + s * thick_length + c * r * std::cos(a),
                                                             thick_radius + r * std::sin(a));
     for (double u = 0; u <= thick_length + thin_length; u += spacing_) {
-      const double radius = u <= thick_length ? thick_radius : thin_radius;
-      for (double a = 0; a <= kPi; a += spacing_ / radius) {
+      const double radius = u <= thick_length ? thick_radius : thin_radius, arc = u <= thick_length ? thick_arc : kPi;
+      for (double a = 0; a <= arc; a += spacing_ / radius) {
         const double v = radius * std::cos(a), z = thick_radius + radius * std::sin(a);
         add(x + c * u - s * v, y + s * u + c * v, z);
       }

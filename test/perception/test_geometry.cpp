@@ -154,6 +154,20 @@ TEST(Geometry, APartWithAThickAndAThinEndPointsToTheThinEndOnItsAxis) {
   }
 }
 
+// Seen from one side, a round handle shows its near half: the box lies off
+// the part's axis, towards the camera, and the thin shaft does not.
+TEST(Geometry, TheThinEndLiesAmidItsOwnPointsNotOnTheBoxsCentreLine) {
+  const double yaw = 0.4;
+  ShapeSampler sampler(0.002, 0.0005, 5);
+  sampler.lyingPart(0.1, 0.2, yaw, 0.09, 0.03, 0.11, 0.004, M_PI / 2);
+  const ObjectGeometry g = measured(sampler.cloud());
+  ASSERT_TRUE(g.thin_end);
+  const Eigen::Vector2d across(-std::sin(yaw), std::cos(yaw)), axis_point(0.1, 0.2);
+  const Eigen::Vector2d centre(g.position[0], g.position[1]), thin = centre + Eigen::Vector2d((*g.thin_end)[0], (*g.thin_end)[1]);
+  EXPECT_GT((centre - axis_point).dot(across), 0.008) << "the box, towards the seen side";
+  EXPECT_NEAR((thin - axis_point).dot(across), 0.0, 0.003) << "the thin end, on the shaft; box at " << centre.transpose() << ", yaw " << g.yaw << ", thin end at " << thin.transpose();
+}
+
 TEST(Geometry, StandingOnAKnownSurfaceGivesTheFullHeightWhenTheFootIsHidden) {
   ShapeSampler sampler(kSpacing, 0.0, 1);
   sampler.cup(0, 0, 0.04, 0.10, 0.09, 0.004, true);
@@ -327,6 +341,17 @@ core::ObjectEvidence observation(const std::string& label, double x, double y, d
   evidence.position = {x, y, z};
   evidence.extents = {core::Quantity{0.08, 0.002}, core::Quantity{0.08, 0.002}, core::Quantity{0.1, 0.002}};
   return evidence;
+}
+
+// A look at one object: which of the view's observations is it again.
+TEST(Association, AnObjectLookedAtIsTheObservationItMatches) {
+  const auto s = settings().association;
+  core::ObjectEvidence known = observation("cup", 0.5, 0.0, 0.9);
+  const std::vector<core::ObjectEvidence> seen{observation("bowl", 0.5, 0.0, 0.9), observation("cup", 0.9, 0.0, 0.9),
+                                               observation("cup", 0.52, 0.01, 0.9)};
+  EXPECT_EQ(observationOf(known, seen, s), std::optional<size_t>(2));  // pushed 2 cm; the bowl is no cup, the other cup too far
+  known.position = {2.0, 0.0, 0.9};
+  EXPECT_FALSE(observationOf(known, seen, s));
 }
 
 TEST(UpdateGraph, KeepsIdsAcrossStepsAssignsRegionsAndMarksTheInspectedOne) {

@@ -1,7 +1,8 @@
 // rostest: the real motion_executor on the real sim_bridge, with the objects
 // perception put into the observed graph. Serving a cup at the table runs to the end with
-// per-step feedback, a goal is preempted mid-motion, and a plan naming an
-// object nobody saw fails at its step with the reason.
+// per-step feedback, after a look at the cup with the head camera; a goal is
+// preempted mid-motion, and a plan naming an object nobody saw fails at its
+// step with the reason.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -45,6 +46,7 @@ class MotionExecutorNode : public ::testing::Test {
   void send(const std::vector<PlanStep>& steps) {
     ExecutePlanGoal goal;
     goal.plan.steps = steps;
+    goal.vocabulary = kVocabulary;
     client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                     [this](const ExecutePlanFeedbackConstPtr& feedback) { phases.push_back(feedback->phase); });
   }
@@ -62,6 +64,8 @@ TEST_F(MotionExecutorNode, ServesTheCupAtItsPlaceWithFeedbackOnEveryPhase) {
   EXPECT_EQ(result->failed_step, -1);
   for (const char* phase : {"approach", "grasp", "lift", "transport", "lower", "release", "retreat"})
     EXPECT_NE(std::find(phases.begin(), phases.end(), phase), phases.end()) << "no feedback for " << phase;
+  ASSERT_EQ(result->looks.size(), 1u) << "one look, before the grasp of the cup";
+  EXPECT_EQ(result->looks[0].rfind("step 1: cup_1: seen again, ", 0), 0u) << result->looks[0];
 }
 
 TEST_F(MotionExecutorNode, APreemptedPlanStopsMidMotion) {

@@ -42,6 +42,12 @@ class TrialDomains(unittest.TestCase):
         self.assertLess(actions.index("insert-screw"), actions.index("fasten"))
         self.assertLess(actions.index("fasten"), actions.index("return-tool"))
 
+    def test_a_driver_seen_end_on_is_looked_at_in_the_hand_and_fastens_the_screw(self):
+        record = self.run_to_every_goal("workshop", "w03_flat_distractor", 1, 2)
+        in_hand = [look for look in record["looks_before_grasps"] if "in the hand: seen" in look]
+        self.assertEqual(len(in_hand), 1, record["looks_before_grasps"])
+        self.assertIn("thin end told", in_hand[0])
+
 
 if __name__ == "__main__":
     rostest.rosrun("grab_tamp", "test_trial_domains", TrialDomains)

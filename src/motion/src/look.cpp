@@ -164,6 +164,26 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const s
   return result;
 }
 
+LookOutcome Looker::aimFromHere(const Eigen::Vector3d& target, bool through_the_hand) {
+  const std::vector<double> state = controller_.worldState();
+  kinematics_.setWorldState(state.data());
+  aim_.setWorldState(state);
+  LookOutcome result;
+  result.stand = kinematics_.base();
+  const auto aimed = aim_.at(result.stand, target);
+  if (!aimed) {
+    result.outcome = {Failure::IkFailure, "look: the head cannot aim at the point from where the base stands"};
+    return result;
+  }
+  if (!through_the_hand && (aimed->tilt > settings_.max_tilt || !aim_.sees(result.stand, *aimed, target))) {
+    result.outcome = {Failure::Collision, "look: from where the base stands, something is in the way of the point"};
+    return result;
+  }
+  result.head = *aimed;
+  turnHead(*aimed);
+  return result;
+}
+
 void Looker::faceAhead() { turnHead(HeadAngles{}); }
 
 void Looker::turnHead(const HeadAngles& angles) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iterator>
 
+#include "grab_tamp/motion/held_object.h"
+
 namespace grab_tamp::motion {
 namespace {
 
@@ -51,6 +53,9 @@ constexpr double kTuckClearance = 0.03;
 // object and centre a thin one between them, but a thin wall, squeezed harder,
 // lets the pads through.
 constexpr double kSqueeze = 0.01;
+constexpr double kAcrossTheView = 0.35;     // radians off square to the view that a held object counts as across it
+constexpr double kHeldAxisTolerance = 0.35;  // radians between a view's length and the held object's axis
+constexpr double kLongerBy = 3.0;       // standard deviations by which a view of the held object must be longer to count
 constexpr double kNear = 0.02;          // slack around a perceived box that still counts as the object
 // Standing poses: this far behind the hand's first pose (m), this far to
 // either side, headings spread by this much (rad).
@@ -664,6 +669,50 @@ Eigen::Isometry3d Manipulator::heldPoseAtGrasp() const {
   pose.translation() = Eigen::Vector3d(held_evidence_.position[0], held_evidence_.position[1], held_evidence_.position[2]);
   pose.linear() = Eigen::AngleAxisd(held_evidence_.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return pose;
+}
+
+Eigen::Isometry3d Manipulator::heldPoseNow() {
+  sync();
+  return kinematics_->handPose(kinematics_->arm()) * hand_in_object_.inverse();
+}
+
+Outcome Manipulator::holdUpAcrossTheView(const Eigen::Vector3d& point) {
+  Outcome held_up = failed(Failure::PreconditionNotMet, "the hand holds nothing to hold up");
+  // The stand the carry chose may look along the object: then once more from there.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const BasePose base = basePose();
+    const double across = std::atan2(point.y() - base.y, point.x() - base.x) + M_PI / 2;
+    const Eigen::Vector3d axis = heldPoseNow().linear().col(0);
+    if (held_up && std::abs(std::cos(std::atan2(axis.y(), axis.x()) - across)) > std::cos(kAcrossTheView)) return held_up;
+    for (const double yaw : {across, across + M_PI}) {
+      const Eigen::Isometry3d pose = Eigen::Translation3d(point) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+      if ((held_up = carry({pose}))) break;
+    }
+    if (!held_up) return held_up;
+  }
+  return held_up;
+}
+
+bool Manipulator::refineHeld(const core::ObjectEvidence& seen) {
+  if (held_.empty() || !held_evidence_.extents.length || !seen.extents.length) return false;
+  const auto in_hand = seenInHand(heldPoseNow(), hand_in_object_.translation(), seen, kHeldAxisTolerance);
+  if (!in_hand) return false;
+  const core::Quantity known = *held_evidence_.extents.length;
+  const bool longer = in_hand->length.value > known.value + kLongerBy * std::hypot(known.stddev, in_hand->length.stddev);
+  if (!longer && !(in_hand->thin_end && !held_evidence_.thin_end)) return false;
+  // The object's frame at the grasp, and the hand in it, follow the seen box.
+  const Eigen::Isometry3d at_grasp = heldPoseAtGrasp() * in_hand->frame;
+  const Eigen::Vector3d centre = at_grasp.translation(), along = at_grasp.linear().col(0);
+  held_evidence_.position = {centre.x(), centre.y(), centre.z()};
+  held_evidence_.yaw = std::atan2(along.y(), along.x());
+  if (longer) held_evidence_.extents.length = in_hand->length;
+  held_evidence_.thin_end.reset();
+  if (in_hand->thin_end) {
+    const Eigen::Vector3d thin = at_grasp.linear() * *in_hand->thin_end;
+    held_evidence_.thin_end = std::array<double, 3>{thin.x(), thin.y(), thin.z()};
+  }
+  hand_in_object_ = in_hand->frame.inverse() * hand_in_object_;
+  return true;
 }
 
 Outcome Manipulator::place(const Eigen::Vector3d& bottom) {

@@ -21,12 +21,15 @@ constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, me
 constexpr double kSpotClearance = 0.02;
 constexpr double kHandRadius = 0.07;  // metres round the hand site that the wrist and fingers take as they come down
 constexpr double kRoomySpot = 0.05;   // metres from its neighbours at which a spot is as good as any
+constexpr size_t kSpotsTried = 3;     // free spots a place tries, best first, while the motion fails for its geometry,
+constexpr double kSpotsApart = 0.06;  //   each this far from the others
 constexpr double kOnSurface = 0.05;   // metres an object's bottom may be off a surface it stands on
 // Radians a stick in a vessel may lean from vertical, towards the hand's
 // side or away: a stand that reaches the floor upright may be missing.
 const std::vector<double> kVesselLeans{0.0, -0.3, 0.3};
 constexpr double kThinnestBottom = 0.005;  // metres between a vessel's base and its inner floor, at least
 constexpr double kFloorStddevs = 2.0;      // a vessel's floor lies at most this many stddevs below its measured depth
+constexpr double kShownAbove = 0.08;  // metres above where it will work that a held object is looked at: under the head, clear of the hand
 
 Outcome failed(Failure failure, std::string detail) { return {failure, std::move(detail)}; }
 
@@ -55,6 +58,13 @@ Outcome holding(core::ObjectEvidence& object, Manipulator& manipulator) {
   if (!manipulator.held().empty())
     return failed(Failure::PreconditionNotMet, "the hand holds " + manipulator.held() + ", not " + object.id);
   return manipulator.pick(object);
+}
+
+// Holding `object`, and seen in the hand, for work with its free end at `work`.
+Outcome holdingToWorkWith(core::ObjectEvidence& object, const Eigen::Vector3d& work, PrimitiveContext& context) {
+  Outcome held = holding(object, context.manipulator);
+  if (held && context.look_at_held) context.look_at_held(work);
+  return held;
 }
 
 // The end of the held object that points away from the hand, in the
@@ -218,19 +228,18 @@ struct SpotWish {
   double within = 0;
 };
 
-// A free spot for `object` on the region's area: within reach of the
-// wish's `toward` as far as can be, then keeping kRoomySpot between the
-// other objects the belief places there and the object or the hand coming
-// down, then nearest the robot (the area fills from its side, leaving room
-// for more); nullopt when none clears them by kSpotClearance.
-std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::ObjectEvidence& object, const Belief& belief,
-                                        const SpotWish& wish) {
+// The free spots for `object` on the region's area, best first: within
+// reach of the wish's `toward` as far as can be, then keeping kRoomySpot
+// between the other objects the belief places there and the object or the
+// hand coming down, then nearest the robot (the area fills from its side,
+// leaving room for more); only those that clear them by kSpotClearance.
+std::vector<Eigen::Vector3d> freeSpots(const RegionInfo& region, const core::ObjectEvidence& object, const Belief& belief,
+                                       const SpotWish& wish) {
   const double radius = radiusOf(object);
   std::vector<const core::ObjectEvidence*> neighbours;
   for (const auto& [id, other] : belief.objects)
     if (id != object.id && standsOn(other, region)) neighbours.push_back(&other);
-  std::optional<Eigen::Vector3d> best;
-  double best_score = -std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, Eigen::Vector3d>> scored;
   for (double dx = -region.half_area.x() + radius; dx <= region.half_area.x() - radius + 1e-9; dx += kSpotStep)
     for (double dy = -region.half_area.y() + radius; dy <= region.half_area.y() - radius + 1e-9; dy += kSpotStep) {
       const Eigen::Vector3d spot = region.floor + Eigen::Vector3d(dx, dy, 0);
@@ -244,9 +253,12 @@ std::optional<Eigen::Vector3d> freeSpot(const RegionInfo& region, const core::Ob
       if (clearance <= kSpotClearance) continue;
       const double score =
           clearance - beyondReach(spot.head<2>(), wish.toward, wish.within) - 1e-3 * (spot.head<2>() - wish.robot).norm();
-      if (score > best_score) best_score = score, best = spot;
+      scored.emplace_back(score, spot);
     }
-  return best;
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Eigen::Vector3d> spots;
+  for (const auto& [score, spot] : scored) spots.push_back(spot);
+  return spots;
 }
 
 // Where the perceived objects of `categories` stand.
@@ -272,13 +284,22 @@ class Place : public Primitive {
     const BasePose base = m.basePose();
     const SpotWish wish{Eigen::Vector2d(base.x, base.y), grasp_offset.head<2>(), positionsOf(args.binding->toward, context.belief),
                         args.binding->within};
-    const auto spot = freeSpot(surface, *args.object, context.belief, wish);
-    if (!spot) return failed(Failure::PreconditionNotMet, surface.id + " has no free spot for " + args.object->id);
-    const Eigen::Vector3d bottom = *spot;
-    const Outcome placed = m.place(bottom + Eigen::Vector3d(grasp_offset.x(), grasp_offset.y(), 0));
-    if (placed) {
-      args.object->position[2] = bottom.z() + heightOf(*args.object) / 2;
-      args.object->region = surface.id;
+    const std::vector<Eigen::Vector3d> spots = freeSpots(surface, *args.object, context.belief, wish);
+    if (spots.empty()) return failed(Failure::PreconditionNotMet, surface.id + " has no free spot for " + args.object->id);
+    // Where the arm coming down would meet a neighbour, a spot further down
+    // the list, and away from those tried, may not.
+    std::vector<Eigen::Vector3d> tried;
+    Outcome placed;
+    for (const Eigen::Vector3d& spot : spots) {
+      const bool near_a_tried_one = std::any_of(tried.begin(), tried.end(), [&](const auto& t) { return (t - spot).norm() < kSpotsApart; });
+      if (near_a_tried_one) continue;
+      tried.push_back(spot);
+      placed = m.place(spot + Eigen::Vector3d(grasp_offset.x(), grasp_offset.y(), 0));
+      if (placed) {
+        args.object->position[2] = spot.z() + heightOf(*args.object) / 2;
+        args.object->region = surface.id;
+      }
+      if (placed || !placed.anotherPoseMayDo() || m.held().empty() || tried.size() == kSpotsTried) break;
     }
     return believeReleased(placed, *args.object, m);
   }
@@ -354,7 +375,7 @@ class IntoVessel : public Primitive {
   explicit IntoVessel(bool stir) : stir_(stir) {}
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
     Manipulator& m = context.manipulator;
-    if (Outcome held = holding(*args.object, m); !held) return held;
+    if (Outcome held = holdingToWorkWith(*args.object, rimOf(*args.target), context); !held) return held;
     const core::ObjectEvidence& vessel = *args.target;
     const Eigen::Vector3d rim = rimOf(vessel);
     const double depth = floorDepth(vessel);
@@ -403,8 +424,8 @@ class Fasten : public Primitive {
  public:
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
     Manipulator& m = context.manipulator;
-    if (Outcome held = holding(*args.object, m); !held) return held;
     const Eigen::Vector3d head = rimOf(*args.target);
+    if (Outcome held = holdingToWorkWith(*args.object, head, context); !held) return held;
     Eigen::Isometry3d on;
     const auto ontoTheHead = [&](const std::vector<Eigen::Isometry3d>& chosen) {
       on = poseAt(chosen.front().linear(), head - chosen.front().linear() * freeEnd(m));
@@ -412,9 +433,14 @@ class Fasten : public Primitive {
     };
     if (Outcome down = carryEndDown(m, {head + Eigen::Vector3d(0, 0, context.settings.hover), head}, {0.0}, ontoTheHead); !down)
       return down;
-    const Eigen::Matrix3d turned =
-        Eigen::AngleAxisd(-context.settings.fasten_turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * on.linear();  // clockwise
-    if (Outcome turn = m.stroke(poseAt(turned, head - turned * freeEnd(m))); !turn) return turn;
+    // Clockwise; where the whole turn would bring the forearm into the hand, half of it.
+    Outcome turn;
+    Eigen::Matrix3d turned;
+    for (const double angle : {context.settings.fasten_turn, context.settings.fasten_turn / 2}) {
+      turned = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitZ()).toRotationMatrix() * on.linear();
+      if ((turn = m.stroke(poseAt(turned, head - turned * freeEnd(m)))) || !turn.anotherPoseMayDo()) break;
+    }
+    if (!turn) return turn;
     return m.stroke(poseAt(turned, head + Eigen::Vector3d(0, 0, context.settings.hover) - turned * freeEnd(m)));
   }
 };
@@ -576,9 +602,38 @@ Outcome ActionExecutor::execute(const std::string& action, const std::vector<std
   if (!missing.empty()) return failed(Failure::PreconditionNotMet, action + ": " + missing);
   const std::string held = manipulator_.held();
   const int put_downs = manipulator_.putDowns();
+  lookBeforeFirstGrasp(resolved.object);
   const Outcome outcome = runRecovering(*found->second.second, resolved);
+  if (!manipulator_.held().empty()) looked_at_or_held_.insert(manipulator_.heldEvidence().id);
   last_step_changed_nothing_ = manipulator_.held() == held && manipulator_.putDowns() == put_downs;
   return outcome;
+}
+
+void ActionExecutor::lookAtHeldOnce(const Eigen::Vector3d& work) {
+  if (!look_at_held_ || manipulator_.held().empty()) return;
+  const std::string id = manipulator_.heldEvidence().id;
+  // An elongated object's free end is known; a compact one's is its bottom,
+  // unless a view in the hand shows it is a tool seen end-on before.
+  if (isElongated(manipulator_.heldEvidence()) || !seen_in_hand_.insert(id).second) return;
+  manipulator_.holdUpAcrossTheView(work + Eigen::Vector3d(0, 0, kShownAbove));  // or, where it cannot, looked at as it is
+  core::ObjectEvidence now = manipulator_.heldEvidence();
+  const Eigen::Isometry3d pose = manipulator_.heldPoseNow();
+  for (int axis = 0; axis < 3; ++axis) now.position[axis] = pose.translation()[axis];
+  const Eigen::Vector3d along = pose.linear().col(0);
+  now.yaw = std::atan2(along.y(), along.x());
+  const std::optional<core::ObjectEvidence> seen = look_at_held_(now);
+  if (!seen || !manipulator_.refineHeld(*seen)) return;
+  if (core::ObjectEvidence* known = belief_.object(id)) {
+    known->extents.length = manipulator_.heldEvidence().extents.length;
+    known->thin_end = manipulator_.heldEvidence().thin_end;
+  }
+}
+
+// A step whose object the hand does not hold picks it first.
+void ActionExecutor::lookBeforeFirstGrasp(core::ObjectEvidence* object) {
+  if (!look_before_grasp_ || !object || !manipulator_.held().empty()) return;
+  if (!looked_at_or_held_.insert(object->id).second) return;
+  look_before_grasp_(*object);
 }
 
 void ActionExecutor::learn(const Belief& newer) {
@@ -589,7 +644,7 @@ void ActionExecutor::learn(const Belief& newer) {
 // Once the hand put down the step's object, part of the step is done where
 // it is: running it again would undo that.
 Outcome ActionExecutor::runRecovering(const Primitive& primitive, const PrimitiveArgs& args) {
-  PrimitiveContext context{manipulator_, belief_, settings_};
+  PrimitiveContext context{manipulator_, belief_, settings_, [this](const Eigen::Vector3d& work) { lookAtHeldOnce(work); }};
   const int put_downs = manipulator_.putDowns();
   const auto nothingPutDown = [&] {
     const bool holds_it = args.object && !manipulator_.held().empty() && manipulator_.heldEvidence().id == args.object->id;

@@ -97,6 +97,16 @@ std::vector<int> associate(const std::vector<Track>& known, const std::vector<Tr
   return match;
 }
 
+std::optional<size_t> observationOf(const core::ObjectEvidence& known, const std::vector<core::ObjectEvidence>& observations,
+                                    const AssociationSettings& settings) {
+  std::vector<Track> observed;
+  for (const auto& observation : observations) observed.push_back(Track::of(observation));
+  const std::vector<int> match = associate({Track::of(known)}, observed, settings);
+  const auto found = std::find(match.begin(), match.end(), 0);
+  if (found == match.end()) return std::nullopt;
+  return static_cast<size_t>(found - match.begin());
+}
+
 std::vector<std::string> updateGraph(core::ObservedGraph& graph, std::vector<core::ObjectEvidence> observations,
                                      const std::vector<core::RegionVolume>& regions, const std::string& inspected_region,
                                      const AssociationSettings& settings) {

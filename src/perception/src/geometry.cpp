@@ -100,17 +100,29 @@ std::pair<double, double> robustRange(std::vector<double> values, double q) {
   return {quantile(values, q), quantile(values, 1.0 - q)};
 }
 
-// Of an elongated cloud measured along its major axis (`major`, whose
-// positive direction has heading `major_heading`; `minor` across it), from
-// the centre (`centre`, at `centre_major` on that axis) to the middle of the
-// end third whose cross-section, height above `bottom` times width, is
-// smaller than the other's by kThickerEnd: a screw's shank, a driver's tip.
-// The thick end rests on the support and the part is straight: its axis
-// lies half the thick end's width above `bottom` (a top seen from above
-// is noisier than a width). nullopt where the ends look alike.
-std::optional<std::array<double, 3>> thinEnd(const std::vector<double>& major, const std::vector<double>& minor,
-                                             const std::vector<double>& heights, double bottom, double major_heading,
-                                             const std::array<double, 3>& centre, double centre_major, double q) {
+// An elongated cloud's coordinates along its major axis (`major`, whose
+// positive direction has heading `heading`) and across it (`minor`, whose
+// positive direction is `minor_direction`), with the box's centre on each.
+struct AxesOfCloud {
+  const std::vector<double>& major;
+  const std::vector<double>& minor;
+  double heading;
+  Eigen::Vector2d minor_direction;
+  double centre_major, centre_minor;
+};
+
+// From the box's centre (`centre`) to the end of the end third whose
+// cross-section, height above `bottom` times width, is smaller than the
+// other's by kThickerEnd: a screw's shank, a driver's tip. Across, the end
+// lies amid its own points, not on the box's centre line: a round handle
+// seen from one side shifts the box towards the camera, a thin shaft does
+// not. The thick end rests on the support and the part is straight: its
+// axis lies half the thick end's width above `bottom` (a top seen from
+// above is noisier than a width). nullopt where the ends look alike.
+std::optional<std::array<double, 3>> thinEnd(const AxesOfCloud& axes, const std::vector<double>& heights, double bottom,
+                                             const std::array<double, 3>& centre, double q) {
+  const std::vector<double>& major = axes.major;
+  const std::vector<double>& minor = axes.minor;
   const auto [low, high] = robustRange(major, q);
   const double third = (high - low) / 3;
   std::vector<double> minor_at[2], height_at[2];
@@ -120,18 +132,20 @@ std::optional<std::array<double, 3>> thinEnd(const std::vector<double>& major, c
     minor_at[end].push_back(minor[i]);
     height_at[end].push_back(heights[i]);
   }
-  double section[2], width[2];
+  double section[2], width[2], middle[2];
   for (int end : {0, 1}) {
     if (minor_at[end].size() < kMinEndPoints) return std::nullopt;
     const auto [minor_low, minor_high] = robustRange(minor_at[end], q);
     width[end] = minor_high - minor_low;
+    middle[end] = 0.5 * (minor_low + minor_high);
     section[end] = (quantile(height_at[end], 1.0 - q) - bottom) * width[end];
   }
   const int thin = section[1] * kThickerEnd < section[0] ? 1 : section[0] * kThickerEnd < section[1] ? 0 : -1;
   if (thin < 0) return std::nullopt;
-  const double along = (thin ? high : low) - centre_major;
-  return std::array<double, 3>{along * std::cos(major_heading), along * std::sin(major_heading),
-                               bottom + width[1 - thin] / 2 - centre[2]};
+  const double along = (thin ? high : low) - axes.centre_major;
+  const Eigen::Vector2d planar = along * Eigen::Vector2d(std::cos(axes.heading), std::sin(axes.heading)) +
+                                 (middle[thin] - axes.centre_minor) * axes.minor_direction;
+  return std::array<double, 3>{planar.x(), planar.y(), bottom + width[1 - thin] / 2 - centre[2]};
 }
 
 void measureBox(const Cloud& cloud, std::optional<double> standing_on, const GeometrySettings& s, const Uncertainty& u,
@@ -162,8 +176,9 @@ void measureBox(const Cloud& cloud, std::optional<double> standing_on, const Geo
   g.extents.height = Quantity{z_high - bottom, std::sqrt(2.0) * u.edge};
   g.grasp_width = g.extents.width;
   if (std::max(a, b) > kElongated * std::min(a, b))
-    g.thin_end = a >= b ? thinEnd(along, across, heights, bottom, angle, g.position, centre_a, s.extent_quantile)
-                        : thinEnd(across, along, heights, bottom, angle + kPi / 2, g.position, centre_b, s.extent_quantile);
+    g.thin_end = a >= b ? thinEnd({along, across, angle, {-sn, c}, centre_a, centre_b}, heights, bottom, g.position, s.extent_quantile)
+                        : thinEnd({across, along, angle + kPi / 2, {c, sn}, centre_b, centre_a}, heights, bottom, g.position,
+                                  s.extent_quantile);
 }
 
 // A round vessel seen from one side shows a box as deep as half its body,

@@ -55,6 +55,10 @@ class Looker {
   // target (LookSettings::max_tilt), and looks at it: from the directions
   // `around` (radians, from the target) first, then nearest the robot's side.
   LookOutcome look(const Eigen::Vector3d& target, double distance, const std::vector<double>& around = {});
+  // Aims the head at `target` from where the base stands, if it can and,
+  // unless `through_the_hand` (a look at what it holds), with a clear line
+  // of sight and within LookSettings::max_tilt.
+  LookOutcome aimFromHere(const Eigen::Vector3d& target, bool through_the_hand = false);
   // Turns the head back to face along the base's heading, level. Turned
   // aside and down as a look leaves it, the head stands where the arm's
   // tucked posture and the held objects pass.

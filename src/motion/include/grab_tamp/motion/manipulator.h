@@ -148,6 +148,18 @@ class Manipulator {
   Eigen::Isometry3d heldPoseAtGrasp() const;
   // The hand in the held object's frame.
   const Eigen::Isometry3d& handInObject() const { return hand_in_object_; }
+  // The held object's pose now, by the arm's kinematics.
+  Eigen::Isometry3d heldPoseNow();
+  // Takes what `seen`, a view of the held object now, shows along its axis
+  // when that is more than was known: a longer object (the ends move, and
+  // the object's frame with their middle), or which end is thin. False
+  // when it shows nothing new.
+  bool refineHeld(const core::ObjectEvidence& seen);
+  // Holds the object up at `point`, level, its length square to the way
+  // from the robot to the point, either way round: carried as it was
+  // grasped, it may point along the robot's heading, and the head behind it
+  // would see it end-on.
+  Outcome holdUpAcrossTheView(const Eigen::Vector3d& point);
   // Where the last object let go was, by the arm's own kinematics at the
   // release: its centre, as it was perceived in the hand.
   const Eigen::Vector3d& releasedAt() const { return released_at_; }

@@ -15,8 +15,11 @@
 // stir put the object back where it came from. What the executor knows of
 // the scene is its Belief: the perceived objects, updated as it moves them,
 // and the regions' geometry.
+#include <functional>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,11 +70,14 @@ struct PrimitiveSettings {
   static PrimitiveSettings load(const std::string& path);
 };
 
-// What a primitive works with: the motions, the belief it reads and updates.
+// What a primitive works with: the motions, the belief it reads and updates,
+// and a look at the held object before its free end is put to work at a
+// point (none: empty).
 struct PrimitiveContext {
   Manipulator& manipulator;
   Belief& belief;
   const PrimitiveSettings& settings;
+  std::function<void(const Eigen::Vector3d& work)> look_at_held;
 };
 
 struct PrimitiveArgs {
@@ -113,8 +119,27 @@ class ActionExecutor {
   void learn(const Belief& newer);
   // Why each step was run again, in order: "attempt 2 of 3 after IK failure: ...".
   const std::vector<std::string>& recoveries() const { return recoveries_; }
+  // Looks at an object before the hand first reaches for it, and refines
+  // what the belief knows of it: where it lies now (pushed since it was
+  // seen?) and the parts the views before could not show. Called once per
+  // object, before the step that picks it; an object the robot moved itself
+  // is known from its own motions.
+  using LookBeforeGrasp = std::function<void(core::ObjectEvidence& object)>;
+  void lookBeforeGrasping(LookBeforeGrasp look) { look_before_grasp_ = std::move(look); }
+  // Looks at the held object, at its pose now (`held_now`), before its free
+  // end first goes to work (a stir, an insertion, a fastening): the
+  // observation of it, if the view saw it, which refines what the hand
+  // knows of its length and its thin end. Once per held object, and only
+  // for a compact one: its free end would be its bottom, which for a tool
+  // seen end-on before (a driver in a cabinet) is wrong. It is first held
+  // up, level and across the view, over where it will work.
+  using LookAtHeld = std::function<std::optional<core::ObjectEvidence>(const core::ObjectEvidence& held_now)>;
+  void lookingAtHeld(LookAtHeld look) { look_at_held_ = std::move(look); }
 
  private:
+  void lookBeforeFirstGrasp(core::ObjectEvidence* object);
+  void lookAtHeldOnce(const Eigen::Vector3d& work);
+
   Outcome runRecovering(const Primitive& primitive, const PrimitiveArgs& args);
 
   Manipulator& manipulator_;
@@ -123,6 +148,9 @@ class ActionExecutor {
   std::map<std::string, std::pair<ActionBinding, std::unique_ptr<Primitive>>> actions_;
   std::vector<std::string> recoveries_;
   bool last_step_changed_nothing_ = true;
+  LookBeforeGrasp look_before_grasp_;
+  LookAtHeld look_at_held_;
+  std::set<std::string> looked_at_or_held_, seen_in_hand_;
 };
 
 }  // namespace grab_tamp::motion

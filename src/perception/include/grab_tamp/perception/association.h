@@ -4,6 +4,7 @@
 // observation, and to match an observation with the observed graph.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct Track {
 // Returns, per observed track, the index of its known track or -1.
 std::vector<int> associate(const std::vector<Track>& known, const std::vector<Track>& observed,
                            const AssociationSettings& settings);
+
+// Which of `observations` is `known` again, by the same rule; none when
+// no observation matches it.
+std::optional<size_t> observationOf(const core::ObjectEvidence& known, const std::vector<core::ObjectEvidence>& observations,
+                                    const AssociationSettings& settings);
 
 // Gives each observation the id of the graph object it matches, or a new id
 // (`<label>_<n>`, spaces as underscores), and the region whose volume holds
