@@ -1,6 +1,5 @@
 #include "grab_tamp/motion/held_object.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace grab_tamp::motion {

@@ -131,11 +131,15 @@ std::optional<std::pair<BasePose, HeadAngles>> Looker::standAround(const Eigen::
   return std::nullopt;
 }
 
-LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const std::vector<double>& around) {
+BasePose Looker::mirrorTheWorld() {
   const std::vector<double> state = controller_.worldState();
   kinematics_.setWorldState(state.data());
   aim_.setWorldState(state);
-  const BasePose from = kinematics_.base();
+  return kinematics_.base();
+}
+
+LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const std::vector<double>& around) {
+  const BasePose from = mirrorTheWorld();
   LookOutcome result;
   result.outcome = {Failure::Collision,
                     "look: no free stand " + std::to_string(distance) + " m from the point aims the head at it with a clear line of sight"};
@@ -165,11 +169,8 @@ LookOutcome Looker::look(const Eigen::Vector3d& target, double distance, const s
 }
 
 LookOutcome Looker::aimFromHere(const Eigen::Vector3d& target, bool through_the_hand) {
-  const std::vector<double> state = controller_.worldState();
-  kinematics_.setWorldState(state.data());
-  aim_.setWorldState(state);
   LookOutcome result;
-  result.stand = kinematics_.base();
+  result.stand = mirrorTheWorld();
   const auto aimed = aim_.at(result.stand, target);
   if (!aimed) {
     result.outcome = {Failure::IkFailure, "look: the head cannot aim at the point from where the base stands"};

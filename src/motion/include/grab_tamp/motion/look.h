@@ -73,6 +73,9 @@ class Looker {
   std::optional<std::pair<BasePose, HeadAngles>> standAround(const Eigen::Vector3d& target, double distance, double around,
                                                              double side);
   void turnHead(const HeadAngles& angles);
+  // Mirrors the world's state (the articulations, the robot) in the
+  // kinematics and the head's aim; where the base stands.
+  BasePose mirrorTheWorld();
 
   LookSettings settings_;
   Manipulator& manipulator_;
