@@ -30,6 +30,7 @@
     (contains ?d - dish ?x - substance)
     (stirred ?d - dish)
     (utensil_in ?u - utensil ?d - dish)
+    (has_utensil ?d - dish)                   ; a utensil stands in it: nothing is poured or stirred past it
     (served ?d - dish ?p - person)
     (delivered ?d - dish))                    ; once served, nothing more is done to it
 
@@ -45,22 +46,23 @@
 
   (:action pour
     :parameters (?s - source ?x - substance ?v - dish ?ls ?lv - location)
-    :precondition (and (provides ?s ?x) (not (delivered ?v))
+    :precondition (and (provides ?s ?x) (not (delivered ?v)) (not (has_utensil ?v))
                        (at ?s ?ls) (open ?ls) (at ?v ?lv) (worktop ?lv))
     :effect (and (contains ?v ?x) (not (stirred ?v))))
 
   ; Stirring mixes what is in the dish now; a later pour undoes it.
   (:action stir
     :parameters (?u - utensil ?v - dish ?lu ?lv - location)
-    :precondition (and (insertable_in ?u ?v) (reaches_bottom ?u ?v) (not (delivered ?v))
+    :precondition (and (insertable_in ?u ?v) (reaches_bottom ?u ?v) (not (delivered ?v)) (not (has_utensil ?v))
                        (at ?u ?lu) (open ?lu) (at ?v ?lv) (worktop ?lv))
     :effect (stirred ?v))
 
-  ; The utensil stays in the dish and travels with it.
+  ; The utensil stays in the dish and travels with it. It goes in last: a
+  ; source tilted over the dish, or a stirrer, would meet it.
   (:action insert-utensil
     :parameters (?u - utensil ?v - dish ?lu ?lv - location)
-    :precondition (and (insertable_in ?u ?v) (at ?u ?lu) (open ?lu) (at ?v ?lv) (worktop ?lv))
-    :effect (and (utensil_in ?u ?v) (not (at ?u ?lu))))
+    :precondition (and (insertable_in ?u ?v) (not (has_utensil ?v)) (at ?u ?lu) (open ?lu) (at ?v ?lv) (worktop ?lv))
+    :effect (and (utensil_in ?u ?v) (has_utensil ?v) (not (at ?u ?lu))))
 
   (:action take-out
     :parameters (?v - dish ?from - storage ?to - surface)

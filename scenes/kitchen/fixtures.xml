@@ -66,14 +66,16 @@
     <geom name="C2_door_knob" type="sphere" size="0.015" pos="-0.025 -0.55 0" rgba="0.3 0.3 0.3 1"/>
   </body>
 
-  <!-- The bin beside the counter, low enough to look into once its lid swings up. -->
-  <geom name="B1_floor" type="box" size="0.16 0.16 0.01" pos="0.75 -0.95 0.01" rgba="0.3 0.4 0.35 1"/>
-  <geom name="B1_wall_n" type="box" size="0.16 0.01 0.13" pos="0.75 -0.8 0.13" rgba="0.3 0.4 0.35 1"/>
-  <geom name="B1_wall_s" type="box" size="0.16 0.01 0.13" pos="0.75 -1.1 0.13" rgba="0.3 0.4 0.35 1"/>
-  <geom name="B1_wall_e" type="box" size="0.01 0.16 0.13" pos="0.9 -0.95 0.13" rgba="0.3 0.4 0.35 1"/>
-  <geom name="B1_wall_w" type="box" size="0.01 0.16 0.13" pos="0.6 -0.95 0.13" rgba="0.3 0.4 0.35 1"/>
-  <site name="region_B1" pos="0.75 -0.95 0.02" size="0.01"/>
-  <body name="B1_lid" pos="0.91 -0.95 0.27">
+  <!-- The bin beside the counter, on a stand that brings its floor to 0.4 m: the arm (shoulder 0.94 m
+       up, 0.8 m long) reaches down to it, and the head looks into it once its lid swings up. -->
+  <geom name="B1_stand" type="box" size="0.15 0.15 0.19" pos="0.75 -0.95 0.19" rgba="0.25 0.3 0.28 1"/>
+  <geom name="B1_floor" type="box" size="0.16 0.16 0.01" pos="0.75 -0.95 0.39" rgba="0.3 0.4 0.35 1"/>
+  <geom name="B1_wall_n" type="box" size="0.16 0.01 0.13" pos="0.75 -0.8 0.51" rgba="0.3 0.4 0.35 1"/>
+  <geom name="B1_wall_s" type="box" size="0.16 0.01 0.13" pos="0.75 -1.1 0.51" rgba="0.3 0.4 0.35 1"/>
+  <geom name="B1_wall_e" type="box" size="0.01 0.16 0.13" pos="0.9 -0.95 0.51" rgba="0.3 0.4 0.35 1"/>
+  <geom name="B1_wall_w" type="box" size="0.01 0.16 0.13" pos="0.6 -0.95 0.51" rgba="0.3 0.4 0.35 1"/>
+  <site name="region_B1" pos="0.75 -0.95 0.4" size="0.01"/>
+  <body name="B1_lid" pos="0.91 -0.95 0.65">
     <joint name="B1_hinge" type="hinge" axis="0 1 0" range="0 1.9" damping="3" stiffness="200"/>
     <geom name="B1_lid_panel" type="box" size="0.165 0.17 0.01" pos="-0.165 0 0" rgba="0.25 0.35 0.3 1" contype="4" conaffinity="2"/>
   </body>

@@ -53,6 +53,28 @@ TEST(Manipulation, PicksTheCupAndPlacesItUprightOnAFreeSpotOfTheCounter) {
   EXPECT_LT(std::hypot(velocity[3], std::hypot(velocity[4], velocity[5])), 0.01) << "the cup is still moving";
 }
 
+// Perception's `label`, picked by a manipulator of its own: the hand holds `body`.
+void pickSeen(sim::SimWorld& world, const std::string& label, const std::string& body) {
+  const core::ObjectEvidence object = observed(world, label);
+  SimController controller(world);
+  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  const Outcome picked = manipulator.pick(object);
+  ASSERT_TRUE(picked) << toString(picked.failure) << ": " << picked.detail;
+  ASSERT_EQ(manipulator.held(), body);
+  ASSERT_EQ(world.held(), body);
+}
+
+// The stirrer on the floor of the Kitchen's bin, 0.4 m up on its stand: the
+// arm reaches down into the bin and lifts it out over the walls.
+TEST(Manipulation, PicksTheStirrerOffTheBinsFloor) {
+  ompl::RNG::setSeed(7);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k06_stirrer_in_bin", 1);
+  world.openRegion("B1");
+  ASSERT_NO_FATAL_FAILURE(pickSeen(world, "stirrer", "stirrer_1"));
+  const double* p = world.data()->xpos + 3 * mj_name2id(world.model(), mjOBJ_BODY, "stirrer_1");
+  EXPECT_GT(p[2], 0.45) << "the stirrer was not lifted off the bin's floor";
+}
+
 // The pose of `body` in the hand's frame: position and rotation angle.
 std::pair<Eigen::Vector3d, Eigen::Quaterniond> inHand(const sim::SimWorld& world, const char* body) {
   const mjData* d = world.data();
@@ -68,12 +90,7 @@ std::pair<Eigen::Vector3d, Eigen::Quaterniond> inHand(const sim::SimWorld& world
 TEST(Manipulation, APotHeldByItsRimStaysPutInTheHand) {
   ompl::RNG::setSeed(7);
   sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "kitchen", "k01_counter_and_d1", 2);
-  const core::ObjectEvidence pot = observed(world, "pot");
-  SimController controller(world);
-  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
-  const Outcome picked = manipulator.pick(pot);
-  ASSERT_TRUE(picked) << toString(picked.failure) << ": " << picked.detail;
-  ASSERT_EQ(manipulator.held(), "soup_pot_1");
+  ASSERT_NO_FATAL_FAILURE(pickSeen(world, "pot", "soup_pot_1"));
   const auto [offset, turn] = inHand(world, "soup_pot_1");
   double moved = 0, turned = 0;
   for (int sample = 0; sample < 50; ++sample) {

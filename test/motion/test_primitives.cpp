@@ -138,6 +138,22 @@ TEST_F(KitchenPrimitives, AMotionFailureBeforeAnythingIsLetGoIsTriedAgainUpToSte
   EXPECT_EQ(world.held(), "bowl_small") << "a failed place lets go of nothing";
 }
 
+// The tool cabinet closed, as the coordinator leaves a region it needs
+// nothing from: its door stands before its floor's front, so the robot goes
+// to a stand that reaches just before the front, and opens it from there.
+TEST(WorkshopPrimitives, TheRobotGoesToTheClosedToolCabinetAndOpensIt) {
+  ompl::RNG::setSeed(11);
+  sim::SimWorld world(GRAB_TAMP_SCENES_DIR, "workshop", "w06_all_on_bench", 1);
+  test::SimController controller(world);
+  Manipulator manipulator(world.model(), MotionSettings::load(GRAB_TAMP_CONFIG_DIR "/motion.yaml"), controller, 3);
+  ActionExecutor run(manipulator, test::perceivedBelief(world, {"screwdriver", "screw", "workpiece"}, 5),
+                     PrimitiveSettings::load(GRAB_TAMP_CONFIG_DIR "/primitives.yaml"), "workshop");
+  ASSERT_FALSE(world.isOpen("tool_cabinet"));
+  expectSucceeded(run.execute("navigate", {"home", "tool_cabinet"}));
+  expectSucceeded(run.execute("open-region", {"tool_cabinet"}));
+  EXPECT_TRUE(world.isOpen("tool_cabinet"));
+}
+
 TEST(Primitives, BadBindingsAreNamedByPath) {
   const auto bad = core::Json::parse(R"({"motion": {"pour_tilt": 1.5, "pour_ready_tilt": 1.6, "pour_clearance": 0.03, "stir_strokes": 2,
       "stir_above_floor": 0.004, "hover": 0.05, "insert_depth": 0.03, "fasten_turn": 1.5, "step_attempts": 0},

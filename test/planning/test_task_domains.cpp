@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 
 #include "core/test_support.h"
 #include "grab_tamp/planning/problem_builder.h"
@@ -109,6 +110,39 @@ TEST_F(Kitchen, PlansNameRegionsByTheirOriginalIds) {
   const auto stir = std::find_if(plan.begin(), plan.end(), [](const PlanStep& step) { return step.action == "stir"; });
   ASSERT_NE(stir, plan.end());
   EXPECT_EQ(stir->args[2], "D1");
+}
+
+// A utensil standing in a dish is in the way of a source tilted over it and
+// of a stirrer: it goes in after the dish's last pour and stir.
+TEST_F(Kitchen, NothingIsPouredOrStirredIntoADishOnceItsUtensilIsIn) {
+  const SymbolicProblem problem = task.build(phi);
+  const PlanOutcome outcome = solve(task.domain, problem.problem, settingsFor(SearchAlgorithm::AStar, "lmcut"));
+  ASSERT_EQ(outcome.status, SearchStatus::Solved);
+  const auto plan = withOriginalNames(outcome.plan, problem);
+  std::set<std::string> with_utensil;
+  for (const PlanStep& step : plan) {
+    if (step.action == "insert-utensil") with_utensil.insert(step.args[1]);
+    if (step.action == "pour" || step.action == "stir") {
+      const std::string& dish = step.args[step.action == "pour" ? 2 : 1];
+      EXPECT_FALSE(with_utensil.count(dish)) << toString(step) << " after a utensil went into " << dish << "\n"
+                                             << formatPlan(outcome.plan);
+    }
+  }
+  EXPECT_EQ(with_utensil.size(), 2U) << formatPlan(outcome.plan);
+
+  // The plan's own insertion moved before its dish's first pour does not apply.
+  const auto pour = std::find_if(outcome.plan.begin(), outcome.plan.end(), [&](const PlanStep& step) {
+    return step.action == "pour" && std::any_of(outcome.plan.begin(), outcome.plan.end(), [&](const PlanStep& other) {
+             return other.action == "insert-utensil" && other.args[1] == step.args[2];
+           });
+  });
+  ASSERT_NE(pour, outcome.plan.end());
+  const auto insert = std::find_if(outcome.plan.begin(), outcome.plan.end(), [&](const PlanStep& step) {
+    return step.action == "insert-utensil" && step.args[1] == pour->args[2];
+  });
+  const PlanStep early{"insert-utensil", {insert->args[0], pour->args[2], insert->args[2], pour->args[4]}};
+  const PlanValidation validation = validatePlan(task.domain, problem.problem, {early, *pour});
+  EXPECT_EQ(validation.failed_step, 1) << validation.message;
 }
 
 TEST_F(Kitchen, AnObjectInAClosedRegionIsReachedByOpeningIt) {

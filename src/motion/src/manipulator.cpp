@@ -14,6 +14,7 @@ constexpr double kStraightStep = 0.01;  // metres between IK steps of a straight
 constexpr double kStraightTurn = 0.05;  // radians the hand turns between them at most
 constexpr double kMaxStraightJump = 0.2;  // radians any joint may turn between two of them
 constexpr double kLift = 0.12;          // how high a picked object is lifted
+const std::vector<double> kArticulationStandoffs{0.5, 1.0, 1.5};  // approach lengths the hand stops short of a front
 const double kLowerings[] = {kLift, kLift / 2};  // how far a placed object comes down to its release
 const double kReleaseClearances[] = {0.005, 0.015, 0.03};  // metres above its support an object is let go
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
@@ -826,9 +827,16 @@ Outcome Manipulator::articulate(const std::string& region, const Eigen::Vector3d
   at.linear().col(0) = away;
   at.linear().col(1) = closing;
   at.linear().col(2) = away.cross(closing);
-  at.translation() = front - grasps_.approach / 2 * away;  // the pads just short of the front
+  // The pads just short of the front, or further back where the closed door
+  // or drawer front stands before the region's floor.
   phase("approach");
-  if (Outcome reached = standAndReach({at}, headingOf(away)); !reached) return reached;
+  Outcome reached;
+  for (double standoff : kArticulationStandoffs) {
+    at.translation() = front - standoff * grasps_.approach * away;
+    reached = standAndReach({at}, headingOf(away));
+    if (reached || !reached.anotherPoseMayDo()) break;
+  }
+  if (!reached) return reached;
   phase(open ? "open" : "close");
   std::string reason;
   if (!controller_.articulate(region, open, reason)) return failed(Failure::PreconditionNotMet, reason);

@@ -16,6 +16,7 @@ using core::FieldReader;
 using core::lowerCase;
 using core::numberInRange;
 
+constexpr double kBeforeTheFront = 0.1;  // m before a region's front a navigation may stand to reach
 constexpr int kDirections = 8;        // headings tried for a pour or a stick's free end
 constexpr double kSpotStep = 0.02;    // grid of candidate spots on a region, metres
 constexpr double kSpotClearance = 0.02;
@@ -145,7 +146,8 @@ class Navigate : public Primitive {
     Manipulator& m = context.manipulator;
     // Where the hand would be to put something down there: pointing down, or
     // as it holds what it carries, upright and clear of the top; where that
-    // does not fit (in a cabinet, under its top), reaching in level from the robot's side.
+    // does not fit (in a cabinet, under its top), reaching in level from the
+    // robot's side, to the middle or else to the front (-x, as Articulate's).
     const Eigen::Vector3d floor = args.region->floor;
     const BasePose base = m.basePose();
     const double heading = headingTo(Eigen::Vector3d(base.x, base.y, 0), floor);
@@ -157,8 +159,14 @@ class Navigate : public Primitive {
     if (!m.held().empty()) over.linear() = m.heldPoseAtGrasp().linear() * m.handInObject().linear();
     over.translation() = floor + Eigen::Vector3d(0, 0, above);
     level.translation() = floor + Eigen::Vector3d(0, 0, clear);
+    // Deep in a cabinet the middle may be out of reach, or behind its closed
+    // door: a stand reaching just before its front serves, the motions after
+    // it choose their own.
+    Eigen::Isometry3d front = level;
+    front.translation().x() -= args.region->half_area.x() + kBeforeTheFront;
     auto stand = m.standingPose({over}, 0.0);
     if (!stand) stand = m.standingPose({level}, heading);
+    if (!stand) stand = m.standingPose({front}, heading);
     if (!stand) return m.noStandReaches(args.region->id);
     return m.driveBase(*stand);
   }

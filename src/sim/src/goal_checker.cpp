@@ -34,18 +34,30 @@ std::string whyNotResting(const SimWorld& world, const ObjectSpec& object, const
 
 double planar(const double* a, const double* b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
-// A stick standing in the vessel's opening, narrow enough to pass it.
-std::string fittingUtensil(const SimWorld& world, const ObjectSpec& vessel) {
+// A stick standing in the vessel's opening, narrow enough to pass it: ""
+// when there is one, else what the nearest stick misses by.
+std::string whyNoFittingUtensil(const SimWorld& world, const ObjectSpec& vessel) {
   mjtNum rim[3];
   ObjectFrames::opening(world, vessel, rim);
   const double opening = 2 * (vessel.size.at("radius") - (vessel.size.count("wall") ? vessel.size.at("wall") : 0.004));
+  std::string nearest = "has no fitting utensil in it: there is no stick";
+  double nearest_off = INFINITY;
   for (const auto& stick : world.variant().objects) {
     if (stick.shape != "stick") continue;
     mjtNum end[3];
     ObjectFrames::lowerEnd(world, stick, end);
-    if (planar(end, rim) < opening / 2 && end[2] < rim[2] && stick.size.at("width") < opening) return stick.id;
+    const double off = planar(end, rim);
+    if (off < opening / 2 && end[2] < rim[2] && stick.size.at("width") < opening) return "";
+    if (off >= nearest_off) continue;
+    nearest_off = off;
+    char why[192];
+    std::snprintf(why, sizeof why,
+                  "has no fitting utensil in it: the nearest stick, %s, has its lower end %.3f m off the opening's centre, "
+                  "%.3f m above the rim",
+                  stick.id.c_str(), off, end[2] - rim[2]);
+    nearest = why;
   }
-  return "";
+  return nearest;
 }
 
 class Checker {
@@ -97,8 +109,7 @@ class Checker {
       if (!state.contents.count(substance)) return "holds no " + substance;
     if (holds.value("stirred", false) && !state.stirred) return "is not stirred";
     if (holds.value("used", false) && !state.used) return "is not used";
-    if (holds.value("utensil_that_fits", false) && fittingUtensil(world_, object).empty())
-      return "has no fitting utensil in it";
+    if (holds.value("utensil_that_fits", false)) return whyNoFittingUtensil(world_, object);
     return "";
   }
 
