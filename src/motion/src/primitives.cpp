@@ -140,6 +140,11 @@ Outcome believeReleased(Outcome put_down, core::ObjectEvidence& object, const Ma
   return put_down;
 }
 
+// The side of a region's area nearest the robot's side of the room, and
+// the way out of it (-x: the counter's, the bench's and the drawers' fronts).
+const Eigen::Vector3d kOutOfTheFront = -Eigen::Vector3d::UnitX();
+Eigen::Vector3d frontOf(const RegionInfo& region) { return region.floor + region.half_area.x() * kOutOfTheFront; }
+
 class Navigate : public Primitive {
  public:
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
@@ -147,7 +152,7 @@ class Navigate : public Primitive {
     // Where the hand would be to put something down there: pointing down, or
     // as it holds what it carries, upright and clear of the top; where that
     // does not fit (in a cabinet, under its top), reaching in level from the
-    // robot's side, to the middle or else to the front (-x, as Articulate's).
+    // robot's side, to the middle or else to the front.
     const Eigen::Vector3d floor = args.region->floor;
     const BasePose base = m.basePose();
     const double heading = headingTo(Eigen::Vector3d(base.x, base.y, 0), floor);
@@ -163,7 +168,7 @@ class Navigate : public Primitive {
     // door: a stand reaching just before its front serves, the motions after
     // it choose their own.
     Eigen::Isometry3d front = level;
-    front.translation().x() -= args.region->half_area.x() + kBeforeTheFront;
+    front.translation() = frontOf(*args.region) + kBeforeTheFront * kOutOfTheFront + Eigen::Vector3d(0, 0, clear);
     auto stand = m.standingPose({over}, 0.0);
     if (!stand) stand = m.standingPose({level}, heading);
     if (!stand) stand = m.standingPose({front}, heading);
@@ -177,9 +182,7 @@ class Articulate : public Primitive {
   explicit Articulate(bool open) : open_(open) {}
   Outcome run(const PrimitiveArgs& args, PrimitiveContext& context) const override {
     if (!args.region->openable) return failed(Failure::PreconditionNotMet, args.region->id + " has nothing to open or close");
-    // The front: the side of the region's area nearest the robot's side of the room (-x: the counter's front).
-    const Eigen::Vector3d front = args.region->floor + Eigen::Vector3d(-args.region->half_area.x(), 0, 0.05);
-    return context.manipulator.articulate(args.region->id, front, open_);
+    return context.manipulator.articulate(args.region->id, frontOf(*args.region) + Eigen::Vector3d(0, 0, 0.05), open_);
   }
 
  private:
