@@ -14,7 +14,7 @@ constexpr double kStraightStep = 0.01;  // metres between IK steps of a straight
 constexpr double kStraightTurn = 0.05;  // radians the hand turns between them at most
 constexpr double kMaxStraightJump = 0.2;  // radians any joint may turn between two of them
 constexpr double kLift = 0.12;          // how high a picked object is lifted
-const std::vector<double> kArticulationStandoffs{0.5, 1.0, 1.5};  // approach lengths the hand stops short of a front
+const double kArticulationStandoffs[] = {0.5, 1.0, 1.5};  // approach lengths the hand stops short of a front
 const double kLowerings[] = {kLift, kLift / 2};  // how far a placed object comes down to its release
 const double kReleaseClearances[] = {0.005, 0.015, 0.03};  // metres above its support an object is let go
 constexpr double kTimeStep = 0.02;      // seconds between trajectory points
